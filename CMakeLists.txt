@@ -1,0 +1,133 @@
+cmake_minimum_required(VERSION 3.16)
+project(hybrid_local_planner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+set(HLP_ROS_DEPS
+  roscpp rospy std_msgs geometry_msgs nav_msgs sensor_msgs
+  tf2 tf2_ros tf2_geometry_msgs pluginlib dynamic_reconfigure message_generation)
+find_package(catkin REQUIRED COMPONENTS ${HLP_ROS_DEPS})
+find_package(Boost REQUIRED COMPONENTS thread)
+find_package(tinyxml2 QUIET)
+if(NOT TARGET tinyxml2::tinyxml2)
+  find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# nav_core / costmap_2d: the real packages where installed, the bundled subset otherwise.
+# ---------------------------------------------------------------------------------------------
+option(HYBRID_LOCAL_PLANNER_FORCE_COMPAT
+  "Build against the bundled nav_core/costmap_2d subset even where the real packages exist" OFF)
+if(NOT HYBRID_LOCAL_PLANNER_FORCE_COMPAT)
+  find_package(nav_core QUIET)
+  find_package(costmap_2d QUIET)
+endif()
+if(nav_core_FOUND AND costmap_2d_FOUND AND NOT HYBRID_LOCAL_PLANNER_FORCE_COMPAT)
+  set(HLP_USE_COMPAT OFF)
+  set(HLP_NAV_INCLUDE_DIRS ${nav_core_INCLUDE_DIRS} ${costmap_2d_INCLUDE_DIRS})
+  set(HLP_NAV_LIBRARIES ${nav_core_LIBRARIES} ${costmap_2d_LIBRARIES})
+  set(HLP_EXPORTED_LIBRARIES "")
+  message(STATUS "hybrid_local_planner: using the installed nav_core and costmap_2d")
+else()
+  set(HLP_USE_COMPAT ON)
+  set(HLP_NAV_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/hybrid_local_planner/compat/include)
+  set(HLP_NAV_LIBRARIES hybrid_local_planner_compat)
+  set(HLP_EXPORTED_LIBRARIES hybrid_local_planner_compat)
+  message(STATUS "hybrid_local_planner: nav_core/costmap_2d not found, using the bundled compatible subset")
+endif()
+
+catkin_python_setup()
+
+# ---------------------------------------------------------------------------------------------
+# Interfaces
+# ---------------------------------------------------------------------------------------------
+generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
+
+if(HLP_USE_COMPAT)
+  set(HLP_EXPORTED_INCLUDE_DIRS hybrid_local_planner/ros/include hybrid_local_planner/compat/include)
+else()
+  set(HLP_EXPORTED_INCLUDE_DIRS hybrid_local_planner/ros/include)
+endif()
+catkin_package(
+  INCLUDE_DIRS ${HLP_EXPORTED_INCLUDE_DIRS}
+  LIBRARIES hybrid_local_planner_ros ${HLP_EXPORTED_LIBRARIES}
+  CATKIN_DEPENDS roscpp rospy std_msgs geometry_msgs nav_msgs sensor_msgs tf2 tf2_ros tf2_geometry_msgs
+                 pluginlib dynamic_reconfigure message_runtime
+)
+
+include_directories(
+  hybrid_local_planner/ros/include
+  ${HLP_NAV_INCLUDE_DIRS}
+  ${catkin_INCLUDE_DIRS}
+  ${Boost_INCLUDE_DIRS}
+)
+
+# ---------------------------------------------------------------------------------------------
+# Compatibility subset of nav_core / costmap_2d
+# ---------------------------------------------------------------------------------------------
+if(HLP_USE_COMPAT)
+  add_library(hybrid_local_planner_compat
+    hybrid_local_planner/compat/src/costmap_2d.cpp
+    hybrid_local_planner/compat/src/costmap_2d_ros.cpp
+    hybrid_local_planner/compat/src/footprint.cpp
+    hybrid_local_planner/compat/src/layered_costmap.cpp)
+  target_link_libraries(hybrid_local_planner_compat ${catkin_LIBRARIES} ${Boost_LIBRARIES})
+  add_dependencies(hybrid_local_planner_compat ${catkin_EXPORTED_TARGETS})
+  install(TARGETS hybrid_local_planner_compat
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(DIRECTORY hybrid_local_planner/compat/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# ROS adapters and the move_base-like harness
+# ---------------------------------------------------------------------------------------------
+add_library(hybrid_local_planner_ros
+  hybrid_local_planner/ros/src/plugin_discovery.cpp
+  hybrid_local_planner/ros/src/local_planner_harness.cpp)
+target_link_libraries(hybrid_local_planner_ros ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES} tinyxml2)
+add_dependencies(hybrid_local_planner_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
+if(HLP_USE_COMPAT)
+  target_compile_definitions(hybrid_local_planner_ros PRIVATE HYBRID_LOCAL_PLANNER_COMPAT_NAV_CORE)
+endif()
+
+add_executable(local_planner_harness hybrid_local_planner/ros/src/local_planner_harness_node.cpp)
+target_link_libraries(local_planner_harness hybrid_local_planner_ros ${catkin_LIBRARIES})
+
+install(TARGETS hybrid_local_planner_ros local_planner_harness
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
+
+# ---------------------------------------------------------------------------------------------
+# Tests (gtest and rostest here; pytest runs through tools/run_tests.sh)
+# ---------------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+
+  if(HLP_USE_COMPAT)
+    catkin_add_gtest(test_compat
+      test/compat/test_costmap_2d.cpp
+      test/compat/test_footprint.cpp)
+    target_link_libraries(test_compat hybrid_local_planner_compat ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  endif()
+
+  catkin_add_gtest(test_plugin_discovery test/ros/test_plugin_discovery.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_plugin_discovery hybrid_local_planner_ros ${catkin_LIBRARIES})
+
+  # A probe plugin that answers with what it sees, for the harness rostests.
+  add_library(hybrid_local_planner_test_plugins test/ros/probe_planner.cpp)
+  target_link_libraries(hybrid_local_planner_test_plugins ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
+  add_dependencies(tests hybrid_local_planner_test_plugins local_planner_harness)
+
+  add_rostest(test/ros/harness.test)
+  add_rostest(test/ros/harness_bad_input.test)
+  add_rostest(test/ros/harness_unknown_plugin.test)
+endif()

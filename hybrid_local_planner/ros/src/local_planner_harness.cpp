@@ -1,0 +1,223 @@
+#include "hybrid_local_planner/ros/local_planner_harness.h"
+
+#include <cmath>
+
+#include <std_msgs/String.h>
+
+#include "hybrid_local_planner/ros/plugin_discovery.h"
+
+namespace hybrid_local_planner
+{
+namespace
+{
+const char* const kDefaultPlanner = "hybrid_local_planner/DWAPlannerROS";
+const double kDefaultControllerFrequency = 20.0;
+const double kErrorThrottle = 2.0;
+}  // namespace
+
+LocalPlannerHarness::LocalPlannerHarness(tf2_ros::Buffer& tf)
+  : tf_(tf)
+  , private_nh_("~")
+  , controller_frequency_(kDefaultControllerFrequency)
+  , plan_pending_(false)
+  , has_active_plan_(false)
+  , goal_reached_(false)
+  , state_("idle: starting")
+{
+  private_nh_.param("controller_frequency", controller_frequency_, kDefaultControllerFrequency);
+  if (!std::isfinite(controller_frequency_) || controller_frequency_ <= 0.0)
+  {
+    ROS_WARN("controller_frequency must be > 0 (got %f); using %.1f Hz", controller_frequency_,
+             kDefaultControllerFrequency);
+    controller_frequency_ = kDefaultControllerFrequency;
+    private_nh_.setParam("controller_frequency", controller_frequency_);
+  }
+  std::string plan_topic;
+  private_nh_.param("plan_topic", plan_topic, std::string("plan"));
+  std::string lookup_name;
+  private_nh_.param("base_local_planner", lookup_name, std::string(kDefaultPlanner));
+
+  cmd_vel_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  state_pub_ = private_nh_.advertise<std_msgs::String>("state", 1, true);
+  costmap_ros_.reset(new costmap_2d::Costmap2DROS("local_costmap", tf_));
+  loadPlanner(lookup_name);
+  plan_sub_ = nh_.subscribe(plan_topic, 1, &LocalPlannerHarness::planCallback, this);
+}
+
+LocalPlannerHarness::~LocalPlannerHarness()
+{
+  plan_sub_.shutdown();
+  planner_.reset();
+  loader_.reset();
+}
+
+void LocalPlannerHarness::loadPlanner(const std::string& lookup_name)
+{
+  try
+  {
+#ifdef HYBRID_LOCAL_PLANNER_COMPAT_NAV_CORE
+    // No nav_core package here: collect the files packages export for it ourselves.
+    loader_.reset(new pluginlib::ClassLoader<nav_core::BaseLocalPlanner>(
+        "hybrid_local_planner", "nav_core::BaseLocalPlanner", "plugin", findExportedPluginFiles("nav_core")));
+#else
+    loader_.reset(new pluginlib::ClassLoader<nav_core::BaseLocalPlanner>("nav_core", "nav_core::BaseLocalPlanner"));
+#endif
+    if (!loader_->isClassAvailable(lookup_name))
+    {
+      std::string known;
+      for (const auto& name : loader_->getDeclaredClasses())
+        known += (known.empty() ? "" : ", ") + name;
+      load_error_ = "unknown local planner plugin '" + lookup_name + "' (known: " + (known.empty() ? "none" : known) +
+                    "); set ~base_local_planner";
+      ROS_ERROR("%s", load_error_.c_str());
+      return;
+    }
+    planner_ = loader_->createInstance(lookup_name);
+    planner_name_ = loader_->getName(lookup_name);
+    planner_->initialize(planner_name_, &tf_, costmap_ros_.get());
+    ROS_INFO("Loaded local planner %s (parameters under %s/%s)", lookup_name.c_str(),
+             private_nh_.getNamespace().c_str(), planner_name_.c_str());
+  }
+  catch (const pluginlib::PluginlibException& ex)
+  {
+    planner_.reset();
+    load_error_ = "cannot load local planner plugin '" + lookup_name + "': " + ex.what();
+    ROS_ERROR("%s", load_error_.c_str());
+  }
+}
+
+void LocalPlannerHarness::planCallback(const nav_msgs::Path::ConstPtr& path)
+{
+  std::lock_guard<std::mutex> lock(plan_mutex_);
+  pending_plan_ = *path;
+  plan_pending_ = true;
+}
+
+std::string LocalPlannerHarness::takePendingPlan()
+{
+  nav_msgs::Path path;
+  {
+    std::lock_guard<std::mutex> lock(plan_mutex_);
+    if (!plan_pending_)
+      return "";
+    path = pending_plan_;
+  }
+  const auto drop_pending = [this]() {
+    std::lock_guard<std::mutex> lock(plan_mutex_);
+    plan_pending_ = false;
+  };
+  if (path.poses.empty())
+  {
+    drop_pending();
+    has_active_plan_ = false;
+    return "received an empty plan: stopping until a new plan arrives";
+  }
+  std::vector<geometry_msgs::PoseStamped> poses = path.poses;
+  for (auto& pose : poses)
+  {
+    if (pose.header.frame_id.empty())
+      pose.header.frame_id = path.header.frame_id;
+    if (!std::isfinite(pose.pose.position.x) || !std::isfinite(pose.pose.position.y) ||
+        !std::isfinite(pose.pose.orientation.z) || !std::isfinite(pose.pose.orientation.w))
+    {
+      drop_pending();
+      has_active_plan_ = false;
+      return "received a plan with a non-finite pose: stopping until a new plan arrives";
+    }
+  }
+  const std::string& frame = poses.front().header.frame_id;
+  std::string tf_error;
+  if (frame.empty() ||
+      !tf_.canTransform(costmap_ros_->getGlobalFrameID(), frame, ros::Time(0), ros::Duration(0), &tf_error))
+  {
+    // Keep it pending: tf may still be coming up.
+    has_active_plan_ = false;
+    return "plan frame '" + frame + "' cannot be transformed to '" + costmap_ros_->getGlobalFrameID() +
+           "'" + (tf_error.empty() ? "" : ": " + tf_error);
+  }
+  drop_pending();
+  if (!planner_->setPlan(poses))
+  {
+    has_active_plan_ = false;
+    return "the local planner refused the plan";
+  }
+  has_active_plan_ = true;
+  goal_reached_ = false;
+  return "";
+}
+
+geometry_msgs::Twist LocalPlannerHarness::finishCycle(const geometry_msgs::Twist& cmd, const std::string& state)
+{
+  cmd_vel_pub_.publish(cmd);
+  {
+    std::lock_guard<std::mutex> lock(plan_mutex_);
+    state_ = state;
+  }
+  std_msgs::String msg;
+  msg.data = state;
+  state_pub_.publish(msg);
+  return cmd;
+}
+
+geometry_msgs::Twist LocalPlannerHarness::fail(const std::string& reason)
+{
+  ROS_ERROR_THROTTLE(kErrorThrottle, "%s", reason.c_str());
+  return finishCycle(geometry_msgs::Twist(), "error: " + reason);
+}
+
+geometry_msgs::Twist LocalPlannerHarness::controlCycle()
+{
+  if (!planner_)
+    return fail(load_error_);
+  if (!costmap_ros_->isCurrent())
+  {
+    const std::string rejection = costmap_ros_->getLastRejection();
+    return fail("no current costmap on " + costmap_ros_->getCostmapTopic() +
+                (rejection.empty() ? "" : " (last grid refused: " + rejection + ")"));
+  }
+  const std::string plan_problem = takePendingPlan();
+  if (!plan_problem.empty())
+    return fail(plan_problem);
+  if (!has_active_plan_)
+    return finishCycle(geometry_msgs::Twist(), "idle: waiting for a plan");
+  if (goal_reached_)
+    return finishCycle(geometry_msgs::Twist(), "goal_reached");
+
+  geometry_msgs::Twist cmd;
+  bool ok = false;
+  {
+    costmap_2d::Costmap2D::mutex_t::scoped_lock lock(*costmap_ros_->getCostmap()->getMutex());
+    if (planner_->isGoalReached())
+    {
+      goal_reached_ = true;
+      return finishCycle(geometry_msgs::Twist(), "goal_reached");
+    }
+    ok = planner_->computeVelocityCommands(cmd);
+  }
+  if (!ok)
+  {
+    ROS_WARN_THROTTLE(kErrorThrottle, "The local planner could not find a valid command; stopping the robot");
+    return finishCycle(geometry_msgs::Twist(), "planner_failed: no valid command");
+  }
+  return finishCycle(cmd, "running");
+}
+
+void LocalPlannerHarness::run()
+{
+  ros::Rate rate(controller_frequency_);
+  while (ros::ok())
+  {
+    controlCycle();
+    if (!rate.sleep())
+      ROS_WARN_THROTTLE(5.0, "Control loop missed its desired rate of %.1f Hz (cycle took %.4f s)",
+                        controller_frequency_, rate.cycleTime().toSec());
+  }
+  cmd_vel_pub_.publish(geometry_msgs::Twist());
+}
+
+std::string LocalPlannerHarness::state() const
+{
+  std::lock_guard<std::mutex> lock(plan_mutex_);
+  return state_;
+}
+}  // namespace hybrid_local_planner

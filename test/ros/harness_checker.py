@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""rostest node: checks local_planner_harness with the probe plugin (mode from ~mode)."""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import unittest
+
+import rospy
+import rostest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import harness_fixture as fx  # noqa: E402
+
+FREQUENCY = 10.0
+
+
+class NominalCycle(unittest.TestCase):
+    """A well-fed harness publishes the plugin's answers at controller_frequency."""
+
+    @classmethod
+    def setUpClass(cls) -> None:
+        cls.h = fx.HarnessFixture()
+        cls.h.publish_tf()
+        cls.h.stream_grid(fx.raw_cost_grid())
+        cls.h.plan_pub.publish(fx.plan(poses=5))
+        if not cls.h.wait_for_state("running", 20.0):
+            raise AssertionError(f"harness never ran the planner; state: {cls.h.current_state()!r}")
+
+    def test_1_answers_report_plan_costmap_pose_and_footprint(self) -> None:
+        cmd = self.h.latest_cmd()
+        self.assertIsNotNone(cmd)
+        self.assertEqual(cmd.linear.x, 5.0, "plugin saw the wrong number of plan poses")
+        self.assertEqual(cmd.linear.y, float(fx.ROBOT_CELL_COST), "cost under the robot not from the fed grid")
+        self.assertEqual(cmd.linear.z, 4.0, "footprint from ~local_costmap/footprint not passed")
+        self.assertAlmostEqual(cmd.angular.z, fx.ROBOT_YAW, places=6)
+
+    def test_2_cmd_vel_arrives_at_the_configured_rate(self) -> None:
+        window = 4.0
+        count = self.h.count_cmds_over(window)
+        rate = count / window
+        self.assertGreater(rate, 0.7 * FREQUENCY, f"cmd_vel at {rate:.1f} Hz, configured {FREQUENCY} Hz")
+        self.assertLess(rate, 1.3 * FREQUENCY, f"cmd_vel at {rate:.1f} Hz, configured {FREQUENCY} Hz")
+
+    def test_3_failing_plugin_gives_zero_velocity(self) -> None:
+        rospy.set_param("/harness/ProbePlanner/fail", True)
+        try:
+            self.assertTrue(self.h.wait_for_state("planner_failed"), self.h.current_state())
+            self.assertTrue(self.h.wait_for(lambda: self.h.is_zero(self.h.latest_cmd())))
+        finally:
+            rospy.set_param("/harness/ProbePlanner/fail", False)
+        self.assertTrue(self.h.wait_for_state("running"), self.h.current_state())
+
+    def test_4_goal_reached_stops_the_robot(self) -> None:
+        rospy.set_param("/harness/ProbePlanner/goal_reached", True)
+        self.assertTrue(self.h.wait_for_state("goal_reached"), self.h.current_state())
+        self.assertTrue(self.h.wait_for(lambda: self.h.is_zero(self.h.latest_cmd())))
+        rospy.set_param("/harness/ProbePlanner/goal_reached", False)
+        # A new plan starts the next goal.
+        self.h.plan_pub.publish(fx.plan(poses=3))
+        self.assertTrue(self.h.wait_for(lambda: (c := self.h.latest_cmd()) is not None and c.linear.x == 3.0))
+
+
+class BadInput(unittest.TestCase):
+    """Every bad input gives zero velocity and a named error, and the harness keeps running."""
+
+    @classmethod
+    def setUpClass(cls) -> None:
+        cls.h = fx.HarnessFixture()
+        cls.h.publish_tf()
+
+    def assert_stopped_with(self, text: str) -> None:
+        self.assertTrue(
+            self.h.wait_for(lambda: text in self.h.current_state()),
+            f"expected state containing {text!r}, got {self.h.current_state()!r}",
+        )
+        self.assertTrue(self.h.wait_for(lambda: self.h.is_zero(self.h.latest_cmd())))
+        self.assertGreater(self.h.count_cmds_over(1.0), 3, "harness stopped publishing")
+
+    def test_1_missing_costmap(self) -> None:
+        self.assert_stopped_with("no current costmap on /costmap")
+
+    def test_2_malformed_costmap_is_refused(self) -> None:
+        self.h.grid_pub.publish(fx.raw_cost_grid(bad_length=True))
+        self.assert_stopped_with("grid data has 1599 cells but width*height is 1600")
+
+    def test_3_plan_in_unknown_frame(self) -> None:
+        self.h.stream_grid(fx.raw_cost_grid())
+        self.h.plan_pub.publish(fx.plan(frame="nowhere"))
+        self.assert_stopped_with("plan frame 'nowhere' cannot be transformed to 'odom'")
+
+    def test_4_empty_plan(self) -> None:
+        self.h.plan_pub.publish(fx.plan(poses=0))
+        self.assert_stopped_with("empty plan")
+
+    def test_5_recovers_with_a_good_plan_then_stops_when_the_costmap_goes_stale(self) -> None:
+        self.h.plan_pub.publish(fx.plan(poses=4))
+        self.assertTrue(self.h.wait_for_state("running"), self.h.current_state())
+        self.assertEqual(self.h.latest_cmd().linear.x, 4.0)
+        # No new grid: after costmap_timeout the costmap is stale.
+        self.h.stream_grid(None)
+        self.assert_stopped_with("no current costmap")
+
+
+class UnknownPlugin(unittest.TestCase):
+    """An unknown plugin name is reported and the robot is held still."""
+
+    def test_unknown_plugin_gives_zero_velocity_and_names_it(self) -> None:
+        h = fx.HarnessFixture()
+        self.assertTrue(h.wait_for(lambda: "unknown local planner plugin 'no_such_pkg/NoSuchPlanner'" in h.current_state()),
+                        h.current_state())
+        self.assertIn("hybrid_local_planner_test/ProbePlanner", h.current_state(), "known plugins not listed")
+        self.assertTrue(h.wait_for(lambda: h.is_zero(h.latest_cmd())))
+        self.assertGreater(h.count_cmds_over(1.0), 3)
+
+
+if __name__ == "__main__":
+    rospy.init_node("harness_checker")
+    mode = rospy.get_param("~mode", "nominal")
+    cases = {"nominal": NominalCycle, "bad_input": BadInput, "unknown_plugin": UnknownPlugin}
+    rostest.rosrun("hybrid_local_planner", f"harness_{mode}", cases[mode])

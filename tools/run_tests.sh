@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Set up (idempotent), then run every test: gtest and rostest through catkin, pytest directly.
+# Ends with one line "N passed, N failed" over all kinds; exits non-zero on any failure.
+set -uo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bash "$REPO/tools/setup.sh" || exit 1
+# shellcheck disable=SC1091
+source "$REPO/tools/env.sh"
+
+RESULTS="$REPO/.ws/build/test_results"
+rm -rf "$RESULTS"
+mkdir -p "$RESULTS/hybrid_local_planner"
+
+echo "[test] gtest + rostest (catkin run_tests)"
+(cd "$REPO/.ws" && catkin_make --source src --build build run_tests -j1) > "$REPO/.ws/run_tests.log" 2>&1
+catkin_status=$?
+grep -E '^\[(ROSUNIT|ROSTEST)|RESULT:|\[  (PASSED|FAILED)  \]|FAILURE|ERROR\]' "$REPO/.ws/run_tests.log" | grep -v '^\s*$' | tail -n 40 || true
+
+echo "[test] pytest"
+export HLP_SHARED_DIR="${HLP_SHARED_DIR:-$REPO/../shared}"
+(cd "$REPO" && python -m pytest -q -p no:cacheprovider test/python \
+  --junitxml="$RESULTS/hybrid_local_planner/pytest.xml")
+pytest_status=$?
+if [ "$pytest_status" -ne 0 ] && [ "$pytest_status" -ne 1 ]; then
+  echo "[test] pytest exited with status $pytest_status (collection error, interrupted, or no tests)"
+fi
+
+echo "[test] summary"
+extra=()
+[ "$catkin_status" -ne 0 ] && extra+=(--extra-failure "catkin run_tests exited with status $catkin_status (see .ws/run_tests.log)")
+[ "$pytest_status" -gt 1 ] && extra+=(--extra-failure "pytest exited with status $pytest_status")
+python "$REPO/tools/test_summary.py" "$RESULTS" "${extra[@]}"
