@@ -6,12 +6,13 @@
 # Environment:
 #   HLP_SKIP_APT=1     do not check or install Debian packages (you installed them yourself)
 #   HLP_JOBS=N         parallel build jobs (default: number of cores)
+#   HLP_SYSTEM_PYTHON  the interpreter Debian's ROS modules belong to (default /usr/bin/python3)
 set -Eeuo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$REPO/.venv"
 WS="$REPO/.ws"
-SYSTEM_PYTHON=/usr/bin/python3
+SYSTEM_PYTHON="${HLP_SYSTEM_PYTHON:-/usr/bin/python3}"
 JOBS="${HLP_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 STEP="starting"
 
@@ -60,7 +61,8 @@ pyver="$("$SYSTEM_PYTHON" -c 'import sys; print("%d.%d" % sys.version_info[:2])'
   die "$SYSTEM_PYTHON cannot import rospy/catkin_pkg" "install python3-rospy and python3-catkin-pkg (step 1 does this unless HLP_SKIP_APT=1)"
 
 STEP="Python venv"
-if [ ! -x "$VENV/bin/python" ] || [ "$("$VENV/bin/python" -c 'import sys; print(sys.base_prefix)')" != "/usr" ]; then
+venv_base="$("$SYSTEM_PYTHON" -c 'import sys; print(sys.base_prefix)')"
+if [ ! -x "$VENV/bin/python" ] || [ "$("$VENV/bin/python" -c 'import sys; print(sys.base_prefix)' 2>/dev/null)" != "$venv_base" ]; then
   say "creating venv $VENV from $SYSTEM_PYTHON (with system site packages)"
   rm -rf "$VENV"
   "$SYSTEM_PYTHON" -m venv --system-site-packages "$VENV"
