@@ -171,9 +171,13 @@ geometry_msgs::Twist LocalPlannerHarness::controlCycle()
     return fail(load_error_);
   if (!costmap_ros_->isCurrent())
   {
+#ifdef HYBRID_LOCAL_PLANNER_COMPAT_NAV_CORE
     const std::string rejection = costmap_ros_->getLastRejection();
     return fail("no current costmap on " + costmap_ros_->getCostmapTopic() +
                 (rejection.empty() ? "" : " (last grid refused: " + rejection + ")"));
+#else
+    return fail("the local costmap is not current (its sensors are late or silent)");
+#endif
   }
   const std::string plan_problem = takePendingPlan();
   if (!plan_problem.empty())
