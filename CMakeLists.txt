@@ -47,6 +47,7 @@ catkin_python_setup()
 # Interfaces
 # ---------------------------------------------------------------------------------------------
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
+generate_dynamic_reconfigure_options(cfg/DWAPlanner.cfg)
 
 if(HLP_USE_COMPAT)
   set(HLP_EXPORTED_INCLUDE_DIRS hybrid_local_planner/ros/include hybrid_local_planner/compat/include)
@@ -91,7 +92,7 @@ add_library(hybrid_local_planner_ros
   hybrid_local_planner/ros/src/plugin_discovery.cpp
   hybrid_local_planner/ros/src/local_planner_harness.cpp)
 target_link_libraries(hybrid_local_planner_ros ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES} tinyxml2)
-add_dependencies(hybrid_local_planner_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(hybrid_local_planner_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 if(HLP_USE_COMPAT)
   target_compile_definitions(hybrid_local_planner_ros PRIVATE HYBRID_LOCAL_PLANNER_COMPAT_NAV_CORE)
 endif()
