@@ -56,10 +56,21 @@ else()
 endif()
 catkin_package(
   INCLUDE_DIRS ${HLP_EXPORTED_INCLUDE_DIRS}
-  LIBRARIES hybrid_local_planner_ros ${HLP_EXPORTED_LIBRARIES}
+  LIBRARIES hybrid_local_planner hybrid_local_planner_ros ${HLP_EXPORTED_LIBRARIES}
   CATKIN_DEPENDS roscpp rospy std_msgs geometry_msgs nav_msgs sensor_msgs tf2 tf2_ros tf2_geometry_msgs
                  pluginlib dynamic_reconfigure message_runtime
 )
+
+# ---------------------------------------------------------------------------------------------
+# ROS-free core and its Python module
+# ---------------------------------------------------------------------------------------------
+add_subdirectory(hybrid_local_planner/core)
+# catkin already found Python3 (interpreter only); pybind11 then needs its development part too.
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+set(DWA_CORE_PYTHON_OUTPUT_DIR "${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}" CACHE PATH
+  "Directory the dwa_core module is written to" FORCE)
+add_subdirectory(hybrid_local_planner/python)
+install(TARGETS dwa_core LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
 
 include_directories(
   hybrid_local_planner/ros/include
@@ -97,14 +108,25 @@ if(HLP_USE_COMPAT)
   target_compile_definitions(hybrid_local_planner_ros PRIVATE HYBRID_LOCAL_PLANNER_COMPAT_NAV_CORE)
 endif()
 
+# The plugin library named in hybrid_local_planner_plugins.xml.
+add_library(hybrid_local_planner
+  hybrid_local_planner/ros/src/dwa_planner_ros.cpp
+  hybrid_local_planner/ros/src/dwa_parameters_ros.cpp
+  hybrid_local_planner/ros/src/odometry_subscriber.cpp
+  hybrid_local_planner/ros/src/ros_conversions.cpp)
+target_link_libraries(hybrid_local_planner hybrid_local_planner_core ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
+add_dependencies(hybrid_local_planner ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
+
 add_executable(local_planner_harness hybrid_local_planner/ros/src/local_planner_harness_node.cpp)
 target_link_libraries(local_planner_harness hybrid_local_planner_ros ${catkin_LIBRARIES})
 
-install(TARGETS hybrid_local_planner_ros local_planner_harness
+install(TARGETS hybrid_local_planner hybrid_local_planner_ros local_planner_harness
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
+install(FILES hybrid_local_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/check_dwa_reference DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------
 # Tests (gtest and rostest here; pytest runs through tools/run_tests.sh)
@@ -119,6 +141,10 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_compat hybrid_local_planner_compat ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
   endif()
 
+  file(GLOB HLP_CORE_TEST_SOURCES CONFIGURE_DEPENDS test/core/*.cpp)
+  catkin_add_gtest(test_dwa_core ${HLP_CORE_TEST_SOURCES})
+  target_link_libraries(test_dwa_core hybrid_local_planner_core ${GTEST_MAIN_LIBRARIES})
+
   catkin_add_gtest(test_plugin_discovery test/ros/test_plugin_discovery.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_plugin_discovery hybrid_local_planner_ros ${catkin_LIBRARIES})
@@ -126,9 +152,10 @@ if(CATKIN_ENABLE_TESTING)
   # A probe plugin that answers with what it sees, for the harness rostests.
   add_library(hybrid_local_planner_test_plugins test/ros/probe_planner.cpp)
   target_link_libraries(hybrid_local_planner_test_plugins ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
-  add_dependencies(tests hybrid_local_planner_test_plugins local_planner_harness)
+  add_dependencies(tests hybrid_local_planner_test_plugins local_planner_harness hybrid_local_planner dwa_core)
 
   add_rostest(test/ros/harness.test)
   add_rostest(test/ros/harness_bad_input.test)
   add_rostest(test/ros/harness_unknown_plugin.test)
+  add_rostest(test/ros/dwa_drives_to_goal.test)
 endif()

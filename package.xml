@@ -44,6 +44,7 @@
   <test_depend>python3-pytest</test_depend>
 
   <export>
+    <nav_core plugin="${prefix}/hybrid_local_planner_plugins.xml" />
     <nav_core plugin="${prefix}/test/ros/test_plugins.xml" />
   </export>
 </package>

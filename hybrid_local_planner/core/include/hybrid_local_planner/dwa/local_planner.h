@@ -84,6 +84,12 @@ class DwaLocalPlanner {
   /// New global plan (costmap frame): stored as given; clears the xy latch and the oscillation flags.
   void setPlan(const Plan& plan);
 
+  /**
+   * Replaces the stored plan's poses without clearing the xy latch or the oscillation flags: for the same plan
+   * re-expressed in the costmap frame when the transform between the plan's frame and the costmap's has moved.
+   */
+  void updateGlobalPlan(const Plan& plan) { global_plan_ = plan; }
+
   /// Stored global plan (pruning, when enabled, erases from its front).
   const Plan& globalPlan() const { return global_plan_; }
 
