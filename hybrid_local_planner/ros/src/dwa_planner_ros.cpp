@@ -1,6 +1,7 @@
 #include "hybrid_local_planner/ros/dwa_planner_ros.h"
 
 #include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/String.h>
 
 #include "hybrid_local_planner/ros/ros_conversions.h"
 
@@ -39,10 +40,17 @@ void DWAPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, costmap_2d
   for (const auto& warning : core_.setSimPeriod(private_params_.sim_period))
     ROS_WARN("DWAPlannerROS: %s", warning.c_str());
   odometry_.reset(new OdometrySubscriber(private_params_.odom_topic));
-  for (const auto& message : renamedParameters(planner_nh))
+  std::vector<std::string> warnings = renamedParameters(planner_nh);
+  const std::vector<std::string> out_of_range = outOfRangeParameters(planner_nh);
+  warnings.insert(warnings.end(), out_of_range.begin(), out_of_range.end());
+  std_msgs::String report;
+  for (const auto& message : warnings)
+  {
     ROS_WARN("DWAPlannerROS: %s", message.c_str());
-  for (const auto& message : outOfRangeParameters(planner_nh))
-    ROS_WARN("DWAPlannerROS: %s", message.c_str());
+    report.data += message + "\n";
+  }
+  parameter_warnings_pub_ = planner_nh.advertise<std_msgs::String>("parameter_warnings", 1, true);
+  parameter_warnings_pub_.publish(report);
 
   reconfigure_server_.reset(new dynamic_reconfigure::Server<DWAPlannerConfig>(planner_nh));
   reconfigure_server_->setCallback(

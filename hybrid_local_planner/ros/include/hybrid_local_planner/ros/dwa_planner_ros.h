@@ -7,7 +7,9 @@
  * with DWAPlanner.cfg's types, defaults and ranges), odometry from `odom` (or
  * ~/<name>/odom_topic), latch_xy_goal_tolerance read at the node's private root, and
  * ~/<name>/global_plan and ~/<name>/local_plan published as nav_msgs/Path. A user's DWA YAML
- * works by changing only the plugin name.
+ * works by changing only the plugin name. Parameters that were out of range (and clamped) or
+ * use a deprecated name are logged and listed, one per line, on the latched
+ * ~/<name>/parameter_warnings (std_msgs/String; empty when there are none).
  */
 #ifndef HYBRID_LOCAL_PLANNER_ROS_DWA_PLANNER_ROS_H
 #define HYBRID_LOCAL_PLANNER_ROS_DWA_PLANNER_ROS_H
@@ -78,6 +80,7 @@ private:
   costmap_2d::Costmap2DROS* costmap_ros_;
   ros::Publisher global_plan_pub_;
   ros::Publisher local_plan_pub_;
+  ros::Publisher parameter_warnings_pub_;
   std::unique_ptr<OdometrySubscriber> odometry_;
   std::unique_ptr<dynamic_reconfigure::Server<DWAPlannerConfig>> reconfigure_server_;
   DWAPlannerConfig default_config_;
