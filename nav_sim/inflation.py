@@ -16,6 +16,7 @@ they are within the inflated region of a lethal cell and the caller asks otherwi
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy import ndimage
@@ -57,11 +58,29 @@ def cost_of_distance(distance_m: np.ndarray, params: InflationParams) -> np.ndar
     return np.clip(cost, 0, LETHAL_OBSTACLE).astype(np.uint8)
 
 
-def inflate(costs: np.ndarray, resolution: float, params: InflationParams) -> np.ndarray:
+@lru_cache(maxsize=64)
+def _cost_table(resolution: float, params: InflationParams) -> np.ndarray:
+    """Inflation cost (uint8) indexed by squared cell distance, 0 beyond the inflation radius."""
+    radius_cells = int(max(0.0, np.ceil(params.inflation_radius / resolution)))
+    squared = np.arange(radius_cells * radius_cells + 1, dtype=np.float64)
+    return cost_of_distance(np.sqrt(squared) * resolution, params)
+
+
+def inflate(
+    costs: np.ndarray, resolution: float, params: InflationParams, *, inflate_unknown: bool | None = None
+) -> np.ndarray:
     """Inflate every LETHAL_OBSTACLE cell of ``costs`` (uint8 grid indexed [my, mx]).
 
-    Returns a new grid: each cell keeps max(its cost, the inflation cost), except that
-    NO_INFORMATION cells are kept as they are.
+    Returns a new grid in which each cell keeps max(its cost, the inflation cost).
+
+    Args:
+        costs: uint8 grid [my, mx].
+        resolution: cell size (m).
+        params: inflation parameters.
+        inflate_unknown: how NO_INFORMATION cells are treated. None (default) keeps them
+            unknown. False does what costmap_2d's inflation layer does by default: an unknown
+            cell takes the inflation cost only when it is >= 253. True: an unknown cell takes
+            any non-zero inflation cost (costmap_2d's ``inflate_unknown: true``).
     """
     grid = np.asarray(costs)
     if grid.ndim != 2 or grid.dtype != np.uint8:
@@ -69,16 +88,22 @@ def inflate(costs: np.ndarray, resolution: float, params: InflationParams) -> np
     if not np.isfinite(resolution) or resolution <= 0:
         raise ValueError(f"resolution must be > 0, got {resolution!r}")
     lethal = grid == LETHAL_OBSTACLE
-    out = grid.copy()
     if not lethal.any():
-        return out
+        return grid.copy()
     cell_distance = ndimage.distance_transform_edt(~lethal)
-    radius_cells = max(0.0, np.ceil(params.inflation_radius / resolution))
-    inflated = cost_of_distance(cell_distance * resolution, params)
-    inflated[cell_distance > radius_cells] = 0
+    table = _cost_table(float(resolution), params)
+    squared = np.rint(cell_distance * cell_distance)
+    inflated = table[np.minimum(squared, len(table) - 1).astype(np.intp)]
+    inflated[squared > len(table) - 1] = 0
     unknown = grid == NO_INFORMATION
-    out = np.maximum(out, inflated)
-    out[unknown] = NO_INFORMATION
+    out = np.maximum(grid, inflated)
+    if inflate_unknown is None:
+        out[unknown] = NO_INFORMATION
+    else:
+        threshold = FREE_SPACE + 1 if inflate_unknown else INSCRIBED_INFLATED_OBSTACLE
+        keep = unknown & (inflated < threshold)
+        out[keep] = NO_INFORMATION
+        out[unknown & ~keep] = inflated[unknown & ~keep]
     return out
 
 

@@ -1,0 +1,1 @@
+"""Scenario data files (C1-C4 and their worlds)."""

@@ -1,0 +1,436 @@
+"""The simulation loop: fixed-step physics, LiDAR and planner at their own rates.
+
+Time is ``step * dt`` with an integer step counter, so runs are exactly repeatable for a
+given episode (its seed fixes every random draw). In each step: the LiDAR scans when due,
+the local costmap is updated and the planner called when due, then the robot moves one
+physics step, agents move, and collision, goal and time limit are checked.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from nav_sim.agents import DiscAgent, agent_discs
+from nav_sim.collision import CollisionChecker
+from nav_sim.costmap import CostmapParams, CostmapSnapshot, LocalCostmap, global_costmap
+from nav_sim.global_planner import DijkstraParams, PlanningError, plan_path
+from nav_sim.grid import GridMap
+from nav_sim.inflation import InflationParams
+from nav_sim.lidar import Lidar, LidarParams, front_distance
+from nav_sim.planners.protocol import LocalPlanner, PlannerInput
+from nav_sim.robot import RobotParams, RobotState, step_robot, transform_footprint
+
+
+class ScenarioError(ValueError):
+    """An episode cannot be set up (start or goal in an obstacle, no path...)."""
+
+
+@dataclass
+class SimConfig:
+    """Rates and limits of the loop.
+
+    Attributes:
+        physics_rate: physics steps per second (>= 50).
+        planner_rate: local planner cycles per second (the paper: 5 Hz).
+        time_limit: a run that has not reached the goal by then (s) is a timeout.
+        goal_radius: success when the robot origin is this close (m) to the goal.
+        replan_period: replan the global path every so many seconds; None never replans
+            (the paper's setting).
+        clearance_cap: clearances above this (m) are reported as this value.
+        global_inflation_radius: inflation radius (m) of the global costmap.
+    """
+
+    physics_rate: float = 50.0
+    planner_rate: float = 5.0
+    time_limit: float = 90.0
+    goal_radius: float = 0.3
+    replan_period: float | None = None
+    clearance_cap: float = 2.0
+    global_inflation_radius: float = 0.55
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.physics_rate) and self.physics_rate >= 50.0):
+            raise ValueError(f"SimConfig.physics_rate must be >= 50 Hz, got {self.physics_rate!r}")
+        for name in ("planner_rate", "time_limit", "goal_radius", "clearance_cap"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"SimConfig.{name} must be > 0, got {value!r}")
+        if self.replan_period is not None and not (self.replan_period > 0):
+            raise ValueError(f"SimConfig.replan_period must be > 0 or None, got {self.replan_period!r}")
+
+
+def steps_per(physics_rate: float, rate: float, what: str) -> int:
+    """Physics steps between two events at ``rate``; the rates must divide evenly."""
+    ratio = physics_rate / rate
+    n = int(round(ratio))
+    if n < 1 or abs(ratio - n) > 1e-6:
+        raise ValueError(f"{what} rate {rate} Hz must divide the physics rate {physics_rate} Hz")
+    return n
+
+
+@dataclass
+class Episode:
+    """Everything one run needs.
+
+    Attributes:
+        name: scenario name (e.g. "C3" or "barn_017").
+        world: static map of the true world, also the known map.
+        agents: dynamic obstacles, unknown to the map.
+        start: start pose (x, y, yaw).
+        goal: goal pose (x, y, yaw).
+        seed: seed of the run's random draws (sensor noise).
+        robot: robot parameters.
+        lidar: LiDAR parameters.
+        costmap: local costmap parameters.
+        config: loop rates and limits.
+        meta: scenario details kept with the results (seed index, swapped start/goal, ...).
+    """
+
+    name: str
+    world: GridMap
+    agents: list[DiscAgent]
+    start: tuple[float, float, float]
+    goal: tuple[float, float, float]
+    seed: int = 0
+    robot: RobotParams = field(default_factory=RobotParams)
+    lidar: LidarParams = field(default_factory=LidarParams)
+    costmap: CostmapParams = field(default_factory=CostmapParams)
+    config: SimConfig = field(default_factory=SimConfig)
+    meta: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class RunTrace:
+    """Everything recorded during a run (arrays are filled at the end of the run).
+
+    Attributes:
+        states: (T, 6) physics-rate [t, x, y, yaw, v, w], including t = 0.
+        cycles: (C, 8) per planner cycle [t, x, y, yaw, v, w, cmd_v, cmd_w].
+        modes: planner mode (str) per cycle.
+        compute_ms: planner wall time (ms) per cycle.
+        infos: planner info dict per cycle.
+        front: (S, 2) per scan [t, nearest valid return within +-45 degrees, nan if none].
+        agents: (A, 4) per scan and present agent [t, agent index, x, y].
+        plan: the global plan used (the first one).
+    """
+
+    states: np.ndarray
+    cycles: np.ndarray
+    modes: list[str]
+    compute_ms: np.ndarray
+    infos: list[dict[str, Any]]
+    front: np.ndarray
+    agents: np.ndarray
+    plan: np.ndarray
+
+
+@dataclass
+class RunResult:
+    """Outcome of one run.
+
+    Attributes:
+        scenario: scenario name.
+        planner: planner name.
+        seed: the run's seed.
+        outcome: "success", "collision", "timeout" or "failure".
+        time: simulated time at the end (s).
+        message: why a failure happened ("" otherwise).
+        collision: where and when a collision happened: t, x, y (robot), contact x, y, kind.
+        min_clearance: smallest footprint-to-obstacle distance (m), capped.
+        trace: recorded data (None when the run failed before it started).
+        meta: scenario details.
+    """
+
+    scenario: str
+    planner: str
+    seed: int
+    outcome: str
+    time: float
+    message: str = ""
+    collision: dict[str, Any] | None = None
+    min_clearance: float = math.nan
+    trace: RunTrace | None = None
+    meta: dict[str, Any] = field(default_factory=dict)
+
+
+class Simulation:
+    """One robot in one world, stepped at the physics rate.
+
+    Args:
+        episode: the world, agents, start, goal and parameters.
+
+    Raises:
+        ScenarioError: the start or goal lies in an obstacle, or no global path exists.
+    """
+
+    def __init__(self, episode: Episode) -> None:
+        self.episode = episode
+        cfg = episode.config
+        self.dt = 1.0 / cfg.physics_rate
+        self.lidar_every = steps_per(cfg.physics_rate, episode.lidar.rate, "LiDAR")
+        self.planner_every = steps_per(cfg.physics_rate, cfg.planner_rate, "planner")
+        self.replan_every = (
+            steps_per(cfg.physics_rate, 1.0 / cfg.replan_period, "replanning") if cfg.replan_period else 0
+        )
+        self.world = episode.world
+        self.robot = episode.robot
+        self.rng = np.random.default_rng(episode.seed)
+        self.local_costmap = LocalCostmap(episode.costmap, episode.robot.footprint, episode.world)
+        self.footprint = self.local_costmap.footprint
+        _, circumscribed = _radii(episode.robot.footprint)
+        self.checker = CollisionChecker(episode.world, circumscribed)
+        self.lidar = Lidar(episode.lidar, episode.world)
+        inflation = InflationParams(
+            self.local_costmap.inscribed_radius, cfg.global_inflation_radius, episode.costmap.cost_scaling_factor
+        )
+        self.global_costs = global_costmap(episode.world, inflation)
+        self._check_pose("start", episode.start)
+        self._check_pose("goal", episode.goal)
+        self.plan = self.make_plan(episode.start)
+        self.state = RobotState(*episode.start)
+        self.step_index = 0
+        self.command = (0.0, 0.0)
+        self.command_time = -math.inf
+        self.scan: np.ndarray | None = None
+        self.scan_pose = episode.start
+        self.outcome: str | None = None
+        self.message = ""
+        self.collision: dict[str, Any] | None = None
+        self.min_clearance = cfg.clearance_cap
+        self._states: list[tuple[float, ...]] = [(0.0, *episode.start, 0.0, 0.0)]
+        self._cycles: list[tuple[float, ...]] = []
+        self._modes: list[str] = []
+        self._compute: list[float] = []
+        self._infos: list[dict[str, Any]] = []
+        self._front: list[tuple[float, float]] = []
+        self._agents: list[tuple[float, float, float, float]] = []
+        self._update_clearance()
+
+    # -- set-up -------------------------------------------------------------------------
+    def _check_pose(self, name: str, pose: tuple[float, float, float]) -> None:
+        if not all(math.isfinite(v) for v in pose):
+            raise ScenarioError(f"scenario {self.episode.name}: {name} {pose} is not finite")
+        x0, x1, y0, y1 = self.world.extent
+        if not (x0 <= pose[0] < x1 and y0 <= pose[1] < y1):
+            raise ScenarioError(f"scenario {self.episode.name}: {name} ({pose[0]:.3f}, {pose[1]:.3f}) lies outside the map")
+        polygon = transform_footprint(self.robot.footprint, *pose)
+        contact = self.checker.nearest_cell(polygon, pose[0], pose[1], 0.0)
+        if contact is not None:
+            raise ScenarioError(
+                f"scenario {self.episode.name}: {name} ({pose[0]:.3f}, {pose[1]:.3f}) lies in an obstacle "
+                f"(the footprint touches the cell at {contact.point[0]:.3f}, {contact.point[1]:.3f})"
+            )
+
+    def make_plan(self, start: tuple[float, float, float]) -> np.ndarray:
+        """Global plan from ``start`` to the goal on the global costmap."""
+        w = self.world
+        try:
+            return plan_path(self.global_costs, w.resolution, w.origin_x, w.origin_y, start[:2], self.episode.goal, DijkstraParams())
+        except PlanningError as exc:
+            raise ScenarioError(f"scenario {self.episode.name}: {exc}") from None
+
+    # -- state ---------------------------------------------------------------------------
+    @property
+    def time(self) -> float:
+        """Simulated time (s)."""
+        return self.step_index * self.dt
+
+    @property
+    def done(self) -> bool:
+        """True once the run has an outcome."""
+        return self.outcome is not None
+
+    def agent_discs(self) -> tuple[np.ndarray, np.ndarray]:
+        """Centres and radii of the agents present now."""
+        return agent_discs(self.episode.agents, self.time)
+
+    def set_command(self, v: float, w: float) -> None:
+        """Command a body velocity from now on (it times out after ``cmd_timeout``)."""
+        self.command = (float(v), float(w))
+        self.command_time = self.time
+
+    def sensor_origin(self, pose: tuple[float, float, float]) -> tuple[float, float]:
+        """LiDAR position for a robot pose."""
+        mx = self.episode.lidar.mount_x
+        return pose[0] + mx * math.cos(pose[2]), pose[1] + mx * math.sin(pose[2])
+
+    # -- sensing and planning -------------------------------------------------------------
+    def take_scan(self) -> np.ndarray:
+        """Scan now and remember it for the next costmap update."""
+        s = self.state
+        centres, radii = self.agent_discs()
+        self.scan = self.lidar.measure(s.x, s.y, s.yaw, centres, radii, self.rng)
+        self.scan_pose = (s.x, s.y, s.yaw)
+        t = self.time
+        self._front.append((t, front_distance(self.scan, self.lidar.angles)))
+        present = [i for i, a in enumerate(self.episode.agents) if a.is_present(t)]
+        for i, c in zip(present, centres, strict=True):
+            self._agents.append((t, float(i), float(c[0]), float(c[1])))
+        return self.scan
+
+    def scan_points(self) -> np.ndarray:
+        """Valid returns of the latest scan as (P, 2) points in the odom frame."""
+        if self.scan is None:
+            return np.zeros((0, 2))
+        valid = np.isfinite(self.scan)
+        x, y, yaw = self.scan_pose
+        ox, oy = self.sensor_origin(self.scan_pose)
+        r = self.scan[valid].astype(np.float64)
+        a = yaw + self.lidar.angles[valid]
+        return np.stack([ox + r * np.cos(a), oy + r * np.sin(a)], axis=1)
+
+    def update_costmap(self) -> CostmapSnapshot:
+        """Update the local costmap from the latest scan; returns a copy for the planner."""
+        s = self.state
+        self.local_costmap.update((s.x, s.y, s.yaw), self.sensor_origin(self.scan_pose), self.scan_points())
+        g = self.local_costmap.geometry
+        return CostmapSnapshot(self.local_costmap.costs.copy(), g.resolution, g.origin_x, g.origin_y)
+
+    def planner_input(self, costmap: CostmapSnapshot) -> PlannerInput:
+        """Input of the next planner cycle."""
+        s = self.state
+        scan = (self.scan, self.lidar.angles) if self.scan is not None else None
+        return PlannerInput(
+            costmap, (s.x, s.y, s.yaw), (s.v, s.w), self.plan, self.episode.goal, self.time, self.footprint, scan
+        )
+
+    # -- physics -------------------------------------------------------------------------
+    def step_physics(self) -> None:
+        """Move the robot and the agents by one physics step and check the outcome."""
+        if self.done:
+            return
+        cmd_v, cmd_w = self.command
+        if self.time - self.command_time > self.robot.cmd_timeout + 1e-9:
+            cmd_v, cmd_w = 0.0, 0.0
+        self.state = step_robot(self.state, cmd_v, cmd_w, self.dt, self.robot)
+        self.step_index += 1
+        s = self.state
+        self._states.append((self.time, s.x, s.y, s.yaw, s.v, s.w))
+        self._update_clearance()
+        if self.done:
+            return
+        goal = self.episode.goal
+        if math.hypot(s.x - goal[0], s.y - goal[1]) <= self.episode.config.goal_radius:
+            self.outcome = "success"
+        elif self.time >= self.episode.config.time_limit - 1e-9:
+            self.outcome = "timeout"
+
+    def _update_clearance(self) -> None:
+        s = self.state
+        polygon = transform_footprint(self.robot.footprint, s.x, s.y, s.yaw)
+        centres, radii = self.agent_discs()
+        contact = self.checker.nearest(polygon, s.x, s.y, centres, radii, self.min_clearance)
+        if contact is None:
+            return
+        self.min_clearance = min(self.min_clearance, contact.distance)
+        if contact.distance <= 0.0:
+            self.outcome = "collision"
+            self.collision = {
+                "t": self.time,
+                "x": s.x,
+                "y": s.y,
+                "yaw": s.yaw,
+                "contact_x": contact.point[0],
+                "contact_y": contact.point[1],
+                "kind": contact.kind,
+            }
+            if contact.kind == "agent":
+                present = [a for a in self.episode.agents if a.is_present(self.time)]
+                self.collision["agent"] = present[contact.agent_index].name
+
+    def fail(self, message: str) -> None:
+        """End the run as a failure (e.g. the planner returned NaN)."""
+        self.outcome = "failure"
+        self.message = message
+
+    # -- batch loop ----------------------------------------------------------------------
+    def run(self, planner: LocalPlanner, planner_name: str | None = None) -> RunResult:
+        """Drive the episode with ``planner`` until success, collision, timeout or failure."""
+        name = planner_name or getattr(planner, "name", type(planner).__name__)
+        planner.reset(self.plan, self.footprint)
+        while not self.done:
+            k = self.step_index
+            if k % self.lidar_every == 0:
+                self.take_scan()
+            if k % self.planner_every == 0:
+                if self.replan_every and k > 0 and k % self.replan_every == 0:
+                    self._replan(planner)
+                if not self._planner_cycle(planner, name):
+                    break
+            self.step_physics()
+        return self.result(name)
+
+    def _replan(self, planner: LocalPlanner) -> None:
+        s = self.state
+        try:
+            self.plan = self.make_plan((s.x, s.y, s.yaw))
+        except ScenarioError:
+            return  # keep the old plan when the robot stands where no plan starts
+        planner.set_plan(self.plan)
+
+    def _planner_cycle(self, planner: LocalPlanner, name: str) -> bool:
+        costmap = self.update_costmap()
+        inp = self.planner_input(costmap)
+        start = time.perf_counter()
+        try:
+            out = planner.compute(inp)
+        except Exception as exc:  # noqa: BLE001 - any planner error ends this run, not the batch
+            self.fail(f"planner '{name}' raised {type(exc).__name__}: {exc}")
+            return False
+        elapsed = (time.perf_counter() - start) * 1e3
+        try:
+            v, w = float(out.v), float(out.w)
+        except (TypeError, ValueError, AttributeError):
+            self.fail(f"planner '{name}' returned {out!r}, not a PlannerOutput with numeric v and w")
+            return False
+        if not (math.isfinite(v) and math.isfinite(w)):
+            self.fail(f"planner '{name}' returned a non-finite command (v={v}, w={w}) at t={self.time:.2f} s")
+            return False
+        self.set_command(v, w)
+        s = self.state
+        self._cycles.append((self.time, s.x, s.y, s.yaw, s.v, s.w, v, w))
+        info = dict(out.info) if isinstance(out.info, dict) else {}
+        self._modes.append(str(info.get("mode", name)))
+        self._compute.append(elapsed)
+        self._infos.append(info)
+        return True
+
+    def trace(self) -> RunTrace:
+        """The data recorded so far."""
+        return RunTrace(
+            states=np.array(self._states, dtype=np.float64).reshape(-1, 6),
+            cycles=np.array(self._cycles, dtype=np.float64).reshape(-1, 8),
+            modes=list(self._modes),
+            compute_ms=np.array(self._compute, dtype=np.float64),
+            infos=list(self._infos),
+            front=np.array(self._front, dtype=np.float64).reshape(-1, 2),
+            agents=np.array(self._agents, dtype=np.float64).reshape(-1, 4),
+            plan=self.plan,
+        )
+
+    def result(self, planner_name: str) -> RunResult:
+        """The run's result (outcome, recorded data)."""
+        ep = self.episode
+        return RunResult(
+            scenario=ep.name,
+            planner=planner_name,
+            seed=ep.seed,
+            outcome=self.outcome or "timeout",
+            time=self.time,
+            message=self.message,
+            collision=self.collision,
+            min_clearance=self.min_clearance,
+            trace=self.trace(),
+            meta=dict(ep.meta),
+        )
+
+
+def _radii(footprint: np.ndarray) -> tuple[float, float]:
+    from nav_sim.inflation import footprint_radii
+
+    return footprint_radii(footprint)
