@@ -38,22 +38,27 @@ class Contact:
 def point_segment_distance(points: np.ndarray, seg_a: np.ndarray, seg_b: np.ndarray) -> np.ndarray:
     """Distances (P, S) from points (P, 2) to segments a->b given as (S, 2) arrays."""
     ab = seg_b - seg_a
-    length_sq = np.einsum("ij,ij->i", ab, ab)
+    length_sq = ab[:, 0] * ab[:, 0] + ab[:, 1] * ab[:, 1]
     length_sq = np.where(length_sq > 0, length_sq, 1.0)
-    ap = points[:, None, :] - seg_a[None, :, :]
-    t = np.clip(np.einsum("psk,sk->ps", ap, ab) / length_sq, 0.0, 1.0)
-    closest = seg_a[None, :, :] + t[..., None] * ab[None, :, :]
-    diff = points[:, None, :] - closest
-    return np.sqrt(np.einsum("psk,psk->ps", diff, diff))
+    apx = points[:, 0:1] - seg_a[None, :, 0]
+    apy = points[:, 1:2] - seg_a[None, :, 1]
+    t = np.clip((apx * ab[None, :, 0] + apy * ab[None, :, 1]) / length_sq[None, :], 0.0, 1.0)
+    dx = apx - t * ab[None, :, 0]
+    dy = apy - t * ab[None, :, 1]
+    return np.sqrt(dx * dx + dy * dy)
+
+
+def _next_vertices(polygon: np.ndarray) -> np.ndarray:
+    return np.concatenate([polygon[1:], polygon[:1]], axis=0)
 
 
 def points_in_convex_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     """Mask (P,) of points inside or on a convex polygon (any winding)."""
     a = polygon
-    b = np.roll(polygon, -1, axis=0)
-    edge = b - a
-    rel = points[:, None, :] - a[None, :, :]
-    cross = edge[None, :, 0] * rel[..., 1] - edge[None, :, 1] * rel[..., 0]
+    edge = _next_vertices(polygon) - a
+    relx = points[:, 0:1] - a[None, :, 0]
+    rely = points[:, 1:2] - a[None, :, 1]
+    cross = edge[None, :, 0] * rely - edge[None, :, 1] * relx
     return np.all(cross >= -1e-12, axis=1) | np.all(cross <= 1e-12, axis=1)
 
 
@@ -61,8 +66,9 @@ def polygon_square_distances(polygon: np.ndarray, centres: np.ndarray, half: flo
     """Distances (K,) between a convex polygon and axis-aligned squares (0 when they overlap)."""
     if len(centres) == 0:
         return np.zeros(0)
+    nxt = _next_vertices(polygon)
     # Separating axes: the square's two axes and the polygon's edge normals.
-    edges = np.roll(polygon, -1, axis=0) - polygon
+    edges = nxt - polygon
     normals = np.stack([-edges[:, 1], edges[:, 0]], axis=1)
     axes = np.concatenate([np.array([[1.0, 0.0], [0.0, 1.0]]), normals], axis=0)
     poly_proj = polygon @ axes.T
@@ -76,17 +82,47 @@ def polygon_square_distances(polygon: np.ndarray, centres: np.ndarray, half: flo
     vert_dist = np.hypot(np.maximum(d[..., 0], 0.0), np.maximum(d[..., 1], 0.0)).min(axis=1)
     offsets = np.array([[half, half], [-half, half], [-half, -half], [half, -half]])
     corners = (centres[:, None, :] + offsets[None, :, :]).reshape(-1, 2)
-    corner_dist = point_segment_distance(corners, polygon, np.roll(polygon, -1, axis=0)).min(axis=1)
+    corner_dist = point_segment_distance(corners, polygon, nxt).min(axis=1)
     corner_dist = corner_dist.reshape(-1, 4).min(axis=1)
     dist = np.minimum(vert_dist, corner_dist)
     return np.where(overlap, 0.0, dist)
+
+
+def polygon_point_distance(polygon: list[tuple[float, float]], px: float, py: float) -> float:
+    """Distance from a point to a convex polygon given as a list of vertices (0 inside)."""
+    n = len(polygon)
+    best = math.inf
+    positive = negative = False
+    for k in range(n):
+        ax, ay = polygon[k]
+        bx, by = polygon[(k + 1) % n]
+        ex, ey = bx - ax, by - ay
+        rx, ry = px - ax, py - ay
+        cross = ex * ry - ey * rx
+        positive |= cross > 1e-12
+        negative |= cross < -1e-12
+        length_sq = ex * ex + ey * ey
+        t = 0.0 if length_sq <= 0 else min(max((rx * ex + ry * ey) / length_sq, 0.0), 1.0)
+        dx, dy = rx - t * ex, ry - t * ey
+        best = min(best, dx * dx + dy * dy)
+    if not (positive and negative):
+        return 0.0
+    return math.sqrt(best)
 
 
 def polygon_disc_distances(polygon: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> np.ndarray:
     """Distances (M,) between a convex polygon and discs (0 when they overlap)."""
     if len(centres) == 0:
         return np.zeros(0)
-    edge_dist = point_segment_distance(centres, polygon, np.roll(polygon, -1, axis=0)).min(axis=1)
+    if len(centres) <= 8:
+        verts = [(float(a), float(b)) for a, b in polygon]
+        return np.array(
+            [
+                max(polygon_point_distance(verts, float(c[0]), float(c[1])) - float(r), 0.0)
+                for c, r in zip(centres, radii, strict=True)
+            ]
+        )
+    edge_dist = point_segment_distance(centres, polygon, _next_vertices(polygon)).min(axis=1)
     inside = points_in_convex_polygon(centres, polygon)
     return np.where(inside, 0.0, np.maximum(edge_dist - radii, 0.0))
 
@@ -158,7 +194,13 @@ class CollisionChecker:
         if self.static_lower_bound(x, y) <= search_radius:
             best = self.nearest_cell(polygon, x, y, search_radius)
         if len(agent_centres):
-            dist = polygon_disc_distances(polygon, agent_centres, agent_radii)
+            # Broad phase: discs farther than the circumscribed circle plus the search radius.
+            centre_gap = np.hypot(agent_centres[:, 0] - x, agent_centres[:, 1] - y) - agent_radii
+            near = centre_gap - self.circumscribed_radius <= search_radius
+            if not near.any():
+                return best
+            dist = np.full(len(agent_centres), np.inf)
+            dist[near] = polygon_disc_distances(polygon, agent_centres[near], agent_radii[near])
             k = int(np.argmin(dist))
             if dist[k] <= search_radius and (best is None or dist[k] < best.distance):
                 best = Contact(float(dist[k]), (float(agent_centres[k, 0]), float(agent_centres[k, 1])), "agent", k)

@@ -25,7 +25,7 @@ from nav_sim.inflation import (
     footprint_radii,
     inflate,
 )
-from nav_sim.raytrace import convex_fill_cells, line_flat_indices
+from nav_sim.raytrace import convex_fill_cells_small, line_flat_indices
 
 
 @dataclass
@@ -204,14 +204,13 @@ class LocalCostmap:
         c, s = math.cos(yaw), math.sin(yaw)
         fx = x + c * self.footprint[:, 0] - s * self.footprint[:, 1]
         fy = y + s * self.footprint[:, 0] + c * self.footprint[:, 1]
-        vx, vy = [], []
-        for px, py in zip(fx, fy, strict=True):
+        vertices = []
+        for px, py in zip(fx.tolist(), fy.tolist(), strict=True):
             cell = g.world_to_map(px, py)
             if cell is None:
                 return
-            vx.append(cell[0])
-            vy.append(cell[1])
-        cx, cy = convex_fill_cells(np.array(vx), np.array(vy))
+            vertices.append(cell)
+        cx, cy = convex_fill_cells_small(vertices)
         inside = (cx >= 0) & (cy >= 0) & (cx < g.size_x) & (cy < g.size_y)
         self.obstacles[cy[inside], cx[inside]] = FREE_SPACE
 

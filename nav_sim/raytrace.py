@@ -106,3 +106,58 @@ def line_flat_indices(
     minor = np.floor(((safe_a // 2)[:, None] + i * abs_b[:, None]) / safe_a[:, None])
     flat = float(y0 * size_x + x0) + i * step_a[:, None] + minor * step_b[:, None]
     return flat[i <= end[:, None]].astype(np.int64)
+
+
+def bresenham_cells(x0: int, y0: int, x1: int, y1: int) -> list[tuple[int, int]]:
+    """Cells of one line, both ends included (scalar version of :func:`line_cells`)."""
+    dx, dy = x1 - x0, y1 - y0
+    abs_dx, abs_dy = abs(dx), abs(dy)
+    sx = 1 if dx > 0 else -1
+    sy = 1 if dy > 0 else -1
+    cells = []
+    if abs_dx >= abs_dy:
+        error = abs_dx // 2
+        x, y = x0, y0
+        for _ in range(abs_dx):
+            cells.append((x, y))
+            x += sx
+            error += abs_dy
+            if error >= abs_dx:
+                y += sy
+                error -= abs_dx
+    else:
+        error = abs_dy // 2
+        x, y = x0, y0
+        for _ in range(abs_dy):
+            cells.append((x, y))
+            y += sy
+            error += abs_dx
+            if error >= abs_dy:
+                x += sx
+                error -= abs_dy
+    cells.append((x, y))
+    return cells
+
+
+def convex_fill_cells_small(vertices: list[tuple[int, int]]) -> tuple[np.ndarray, np.ndarray]:
+    """Same cells as :func:`convex_fill_cells`, computed in plain Python (faster for small polygons)."""
+    lo: dict[int, int] = {}
+    hi: dict[int, int] = {}
+    n = len(vertices)
+    for k in range(n):
+        (ax, ay), (bx, by) = vertices[k], vertices[(k + 1) % n]
+        for x, y in bresenham_cells(ax, ay, bx, by):
+            if x in lo:
+                if y < lo[x]:
+                    lo[x] = y
+                elif y > hi[x]:
+                    hi[x] = y
+            else:
+                lo[x] = hi[x] = y
+    xs: list[int] = []
+    ys: list[int] = []
+    for x, y0 in lo.items():
+        count = hi[x] - y0 + 1
+        xs.extend([x] * count)
+        ys.extend(range(y0, y0 + count))
+    return np.array(xs, dtype=np.int64), np.array(ys, dtype=np.int64)

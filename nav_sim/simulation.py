@@ -202,6 +202,7 @@ class Simulation:
         self.message = ""
         self.collision: dict[str, Any] | None = None
         self.min_clearance = cfg.clearance_cap
+        self._agent_cache: tuple[int, tuple[np.ndarray, np.ndarray]] = (-1, (np.zeros((0, 2)), np.zeros(0)))
         self._states: list[tuple[float, ...]] = [(0.0, *episode.start, 0.0, 0.0)]
         self._cycles: list[tuple[float, ...]] = []
         self._modes: list[str] = []
@@ -246,8 +247,10 @@ class Simulation:
         return self.outcome is not None
 
     def agent_discs(self) -> tuple[np.ndarray, np.ndarray]:
-        """Centres and radii of the agents present now."""
-        return agent_discs(self.episode.agents, self.time)
+        """Centres and radii of the agents present now (computed once per step)."""
+        if self._agent_cache[0] != self.step_index:
+            self._agent_cache = (self.step_index, agent_discs(self.episode.agents, self.time))
+        return self._agent_cache[1]
 
     def set_command(self, v: float, w: float) -> None:
         """Command a body velocity from now on (it times out after ``cmd_timeout``)."""

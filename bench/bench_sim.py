@@ -1,0 +1,86 @@
+"""Simulated seconds per wall second for one robot: 360-beam LiDAR, 6 x 6 m local costmap,
+one agent (scenario C3 and C4 of the paper, pure-pursuit planner whose time is excluded).
+
+Prints the time per component (LiDAR scan, costmap update, physics step) and the real-time
+factors; the last line is ``realtime_factor: X``: simulated seconds per second of this
+process's CPU time (the cost on one core, robust when the machine is shared), planner time
+excluded, all runs together. The wall-clock factor is printed too. Pin the process to one
+core for the wall figure (``taskset -c 0``):
+
+    python bench/bench_sim.py [--runs 6]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from nav_sim.planners.pure_pursuit import PurePursuitPlanner  # noqa: E402
+from nav_sim.scenario import load_scenario  # noqa: E402
+from nav_sim.simulation import Simulation  # noqa: E402
+
+
+def component_times(repeats: int = 200) -> dict[str, float]:
+    """Mean CPU time (ms) of a scan, a costmap update and a physics step in C3."""
+    episode = load_scenario("C3").episode(0)
+    sim = Simulation(episode)
+    sim.state.x, sim.state.y = 5.0, 5.0
+    out: dict[str, list[float]] = {"lidar_scan": [], "costmap_update": [], "physics_step": []}
+    for _ in range(repeats):
+        t0 = time.process_time()
+        sim.take_scan()
+        t1 = time.process_time()
+        sim.update_costmap()
+        t2 = time.process_time()
+        sim.command, sim.command_time = (0.0, 0.0), sim.time
+        sim.step_physics()
+        t3 = time.process_time()
+        out["lidar_scan"].append(t1 - t0)
+        out["costmap_update"].append(t2 - t1)
+        out["physics_step"].append(t3 - t2)
+        sim.outcome = None
+    return {k: 1e3 * float(np.mean(v)) for k, v in out.items()}
+
+
+def main() -> int:
+    """Run the benchmark and print its figures."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=6, help="runs per scenario")
+    args = parser.parse_args()
+    comp = component_times()
+    physics_rate, lidar_rate, planner_rate = 50.0, 10.0, 5.0
+    for name, ms in comp.items():
+        print(f"{name}_ms: {ms:.3f}")
+    per_second = comp["physics_step"] * physics_rate + comp["lidar_scan"] * lidar_rate + comp["costmap_update"] * planner_rate
+    print(f"component_budget_ms_per_sim_s: {per_second:.2f}")
+    total_sim = total_wall = total_cpu = total_planner = 0.0
+    for name in ("C3", "C4"):
+        scenario = load_scenario(name)
+        for seed in range(args.runs):
+            sim = Simulation(scenario.episode(seed))
+            w0, c0 = time.perf_counter(), time.process_time()
+            result = sim.run(PurePursuitPlanner())
+            wall, cpu = time.perf_counter() - w0, time.process_time() - c0
+            planner = float(result.trace.compute_ms.sum()) / 1e3
+            total_sim += result.time
+            total_wall += wall
+            total_cpu += cpu
+            total_planner += planner
+            print(
+                f"{name} seed {seed}: {result.outcome:9s} sim {result.time:6.2f} s  cpu {cpu:6.3f} s  "
+                f"wall {wall:6.3f} s  planner {planner:6.3f} s  factor {result.time / max(cpu - planner, 1e-9):7.1f}"
+            )
+    print(f"realtime_factor_wall_clock: {total_sim / max(total_wall - total_planner, 1e-9):.1f}")
+    print(f"realtime_factor_with_planner: {total_sim / max(total_cpu, 1e-9):.1f}")
+    print(f"realtime_factor: {total_sim / max(total_cpu - total_planner, 1e-9):.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
