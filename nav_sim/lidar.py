@@ -154,7 +154,7 @@ class Lidar:
             if self._occ[cell]:
                 ranges[:] = 0.0
                 return ranges
-            start = min(int(self._free_radius[cell] / self._step), len(self._samples))
+            start = int(min(self._free_radius[cell] / self._step, len(self._samples)))
         # Distance (cells) at which each ray leaves the map for good.
         with np.errstate(divide="ignore", invalid="ignore"):
             tx = np.where(cos_t > 1e-12, (size_x - fx0) / cos_t, np.where(cos_t < -1e-12, -fx0 / cos_t, np.inf))

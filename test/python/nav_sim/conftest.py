@@ -1,0 +1,12 @@
+"""Shared fixtures: the repository root on sys.path and the shared data folder."""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[3]
+if str(REPO) not in sys.path:
+    sys.path.insert(0, str(REPO))
+os.environ.setdefault("HLP_SHARED_DIR", str(REPO.parent / "shared"))
