@@ -1,0 +1,141 @@
+"""C1-C4 construction, the UNIX maze, seeded variation, BARN worlds and score."""
+
+import math
+
+import numpy as np
+import pytest
+
+from nav_sim import barn
+from nav_sim.global_planner import path_length
+from nav_sim.scenario import load_scenario
+from nav_sim.simulation import Simulation
+
+
+def occupied(world, x, y):
+    return world.is_occupied_at(x, y)
+
+
+def test_unix_maze_letters():
+    world = load_scenario("C1").world
+    # U: two stems and a bottom bar, open at the top.
+    assert occupied(world, 1.0, 4.0) and occupied(world, 3.0, 4.0) and occupied(world, 2.0, 2.5)
+    assert not occupied(world, 2.0, 6.5)
+    # N: stems and the diagonal from the top of the left stem to the foot of the right one.
+    assert occupied(world, 4.5, 4.0) and occupied(world, 6.5, 4.0) and occupied(world, 5.5, 4.5)
+    assert not occupied(world, 5.5, 2.5) and not occupied(world, 5.5, 6.5)
+    # I: stem and both serifs.
+    assert occupied(world, 8.5, 4.0) and occupied(world, 7.6, 6.5) and occupied(world, 9.4, 2.5)
+    # X: both diagonals cross at (11.5, 4.5).
+    assert occupied(world, 11.5, 4.5) and occupied(world, 11.0, 3.5) and occupied(world, 11.0, 5.5)
+    assert not occupied(world, 11.5, 3.0)
+    # Room walls.
+    assert occupied(world, 7.0, -0.05) and occupied(world, 7.0, 7.45)
+
+
+def heading_change(plan):
+    yaw = np.unwrap(plan[:-1, 2])
+    return float(yaw.max() - yaw.min())
+
+
+def test_c1_serpentine_through_the_doorway_with_a_180_degree_turn():
+    sc = load_scenario("C1")
+    ep = sc.episode(0)
+    plan = Simulation(ep).plan
+    assert heading_change(plan) >= math.radians(170)
+    # It crosses over N's right stem through the 0.85 m doorway under the north wall.
+    over = plan[np.abs(plan[:, 0] - 6.5) < 0.05]
+    assert len(over) and np.all((over[:, 1] > 6.55) & (over[:, 1] < 7.4))
+    assert not ep.meta["swapped"] and sc.episode(1).meta["swapped"]
+    swapped = sc.episode(1)
+    assert swapped.start[:2] == pytest.approx(sc.goal[:2], abs=0.3)
+    assert swapped.goal == sc.start
+
+
+def test_c2_obstacle_is_placed_on_the_global_plan_after_planning():
+    sc = load_scenario("C2")
+    for seed in (0, 1):
+        ep = sc.episode(seed)
+        (agent,) = ep.agents
+        assert agent.appear_time == pytest.approx(1.0) and agent.speed == 0.0
+        plan = Simulation(ep).plan
+        gaps = np.hypot(plan[:, 0] - agent.waypoints[0, 0], plan[:, 1] - agent.waypoints[0, 1])
+        assert gaps.min() < 0.05  # on the plan
+        k = int(np.argmin(gaps))
+        assert path_length(plan[: k + 1]) == pytest.approx(0.5 * path_length(plan), abs=0.1)
+        assert not Simulation(ep).world.is_occupied_at(*agent.waypoints[0])  # unknown to the map
+
+
+def test_c3_pedestrian_walks_at_the_robot_then_stops():
+    ep = load_scenario("C3").episode(0)
+    (ped,) = ep.agents
+    assert ped.start_time == pytest.approx(2.0, abs=0.5)
+    assert ped.speed == pytest.approx(1.4, rel=0.1)
+    p0, p_end = ped.position(0.0), ped.position(60.0)
+    assert abs(p0[1] - ep.start[1]) < 0.2 and abs(p_end[1] - ep.start[1]) < 0.2  # on the robot's line
+    assert p_end[0] < p0[0]  # towards the robot
+    assert ped.position(59.0) == pytest.approx(p_end)  # stopped
+
+
+def test_c4_pedestrian_crosses_perpendicularly():
+    sc = load_scenario("C4")
+    ep = sc.episode(0)
+    (ped,) = ep.agents
+    direction = ped.waypoints[-1] - ped.waypoints[0]
+    robot_dir = np.array(sc.goal[:2]) - np.array(sc.start[:2])
+    assert abs(direction @ robot_dir) / (np.linalg.norm(direction) * np.linalg.norm(robot_dir)) < 1e-9
+    assert ped.waypoints[0, 1] < ep.start[1] < ped.waypoints[-1, 1]
+
+
+def test_seeds_vary_start_and_agents_and_repeat_exactly():
+    sc = load_scenario("C3")
+    a, b, a2 = sc.episode(0), sc.episode(2), sc.episode(0)
+    assert a.start != b.start
+    assert a.agents[0].start_time != b.agents[0].start_time
+    assert a.start == a2.start and a.agents[0].speed == a2.agents[0].speed
+
+
+def test_barn_world_geometry():
+    world = barn.barn_world(0)
+    grid = barn.barn_data()["grids"][0]
+    r, c = np.argwhere(grid == 1)[5]
+    x, y = -4.425 + 0.15 * r, 5.175 + 0.15 * c
+    assert world.is_occupied_at(x, y) and world.is_occupied_at(x + 0.07, y - 0.07)
+    free_r, free_c = np.argwhere(grid == 0)[len(np.argwhere(grid == 0)) // 2]
+    assert not world.is_occupied_at(-4.425 + 0.15 * free_r, 5.175 + 0.15 * free_c)
+    # Entry corridor walls and back wall, open beyond the field.
+    assert world.is_occupied_at(-4.425, 2.0) and world.is_occupied_at(-0.075, 2.0)
+    assert world.is_occupied_at(-2.25, 0.075)
+    assert not world.is_occupied_at(-2.25, 12.0)
+    assert not world.is_occupied_at(*barn.START[:2]) and not world.is_occupied_at(*barn.GOAL[:2])
+
+
+def test_barn_episode_rules():
+    ep = barn.barn_episode(17)
+    assert ep.start == barn.START and ep.goal == barn.GOAL
+    assert ep.config.goal_radius == 1.0 and ep.config.time_limit == 100.0
+    assert ep.lidar.fov == pytest.approx(math.radians(270))
+    assert Simulation(ep).plan is not None
+    with pytest.raises(ValueError, match="0..299"):
+        barn.barn_episode(300)
+
+
+def test_barn_reference_path_and_score():
+    cells = barn.barn_data()["path_3"].astype(float)
+    pts = np.vstack([[-2.25, 3.0], np.column_stack([0.15 * cells[:, 0] - 4.575, 0.15 * cells[:, 1] + 5.075]), [-2.25, 13.0]])
+    length = float(np.hypot(*np.diff(pts, axis=0).T).sum())
+    assert barn.reference_path_length(3) == pytest.approx(length)
+    ot = barn.optimal_time(3)
+    assert ot == pytest.approx(length / 2.0)
+    assert barn.barn_score(True, ot, ot) == pytest.approx(0.5)  # clipped at 2 OT
+    assert barn.barn_score(True, 4 * ot, ot) == pytest.approx(0.25)
+    assert barn.barn_score(True, 20 * ot, ot) == pytest.approx(0.125)  # clipped at 8 OT
+    assert barn.barn_score(False, 4 * ot, ot) == 0.0
+
+
+def test_barn_data_folder_comes_from_the_environment(monkeypatch, tmp_path):
+    monkeypatch.setenv("HLP_SHARED_DIR", str(tmp_path))
+    assert barn.barn_file() == tmp_path / "data" / "barn" / "barn.npz"
+    barn._load.cache_clear()
+    with pytest.raises(barn.BarnDataError, match="BARN data not found"):
+        barn.barn_world(0)
+    barn._load.cache_clear()
