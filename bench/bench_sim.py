@@ -21,9 +21,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from nav_sim.planners.pure_pursuit import PurePursuitPlanner  # noqa: E402
-from nav_sim.scenario import load_scenario  # noqa: E402
-from nav_sim.simulation import Simulation  # noqa: E402
+from nav_sim.planners.pure_pursuit import PurePursuitPlanner
+from nav_sim.scenario import load_scenario
+from nav_sim.simulation import Simulation
 
 
 def component_times(repeats: int = 200) -> dict[str, float]:

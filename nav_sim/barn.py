@@ -83,8 +83,8 @@ def barn_world(world: int) -> GridMap:
     """The map of BARN world ``world`` (0..299)."""
     grid = barn_data()["grids"][_check_index(world)]
     x0, y0, x1, y1 = EXTENT
-    size_x = int(round((x1 - x0) / RESOLUTION))
-    size_y = int(round((y1 - y0) / RESOLUTION))
+    size_x = round((x1 - x0) / RESOLUTION)
+    size_y = round((y1 - y0) / RESOLUTION)
     cx = x0 + (np.arange(size_x) + 0.5) * RESOLUTION
     cy = y0 + (np.arange(size_y) + 0.5) * RESOLUTION
     occupied = np.zeros((size_y, size_x), dtype=bool)

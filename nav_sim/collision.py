@@ -148,8 +148,8 @@ class CollisionChecker:
     def static_lower_bound(self, x: float, y: float) -> float:
         """A lower bound (m) on the distance from any footprint pose at (x, y) to an obstacle cell."""
         grid = self.grid
-        mx = int(math.floor((x - grid.origin_x) / grid.resolution))
-        my = int(math.floor((y - grid.origin_y) / grid.resolution))
+        mx = math.floor((x - grid.origin_x) / grid.resolution)
+        my = math.floor((y - grid.origin_y) / grid.resolution)
         if not (0 <= mx < grid.size_x and 0 <= my < grid.size_y):
             return 0.0 if len(self._occupied_index) else math.inf
         return float(self._centre_distance[my, mx]) - _SQRT2 * grid.resolution - self.circumscribed_radius
@@ -162,10 +162,10 @@ class CollisionChecker:
         grid = self.grid
         res = grid.resolution
         reach = self.circumscribed_radius + search_radius + res
-        x0 = max(int(math.floor((x - reach - grid.origin_x) / res)), 0)
-        x1 = min(int(math.floor((x + reach - grid.origin_x) / res)) + 1, grid.size_x)
-        y0 = max(int(math.floor((y - reach - grid.origin_y) / res)), 0)
-        y1 = min(int(math.floor((y + reach - grid.origin_y) / res)) + 1, grid.size_y)
+        x0 = max(math.floor((x - reach - grid.origin_x) / res), 0)
+        x1 = min(math.floor((x + reach - grid.origin_x) / res) + 1, grid.size_x)
+        y0 = max(math.floor((y - reach - grid.origin_y) / res), 0)
+        y1 = min(math.floor((y + reach - grid.origin_y) / res) + 1, grid.size_y)
         if x0 >= x1 or y0 >= y1:
             return None
         my, mx = np.nonzero(grid.occupied[y0:y1, x0:x1])

@@ -227,7 +227,7 @@ class LocalCostmap:
             and abs(ky - round(ky)) < 1e-6
         )
         if aligned:
-            return self._aligned_window(int(round(kx)), int(round(ky)))
+            return self._aligned_window(round(kx), round(ky))
         centres_x = g.origin_x + (np.arange(g.size_x) + 0.5) * g.resolution
         centres_y = g.origin_y + (np.arange(g.size_y) + 0.5) * g.resolution
         mx = np.floor((centres_x - sm.origin_x) / sm.resolution).astype(np.int64)

@@ -107,8 +107,8 @@ def plan_path(
     size_y, size_x = costs.shape
 
     def cell_of(name: str, wx: float, wy: float) -> tuple[int, int]:
-        mx = int(math.floor((wx - origin_x) / resolution))
-        my = int(math.floor((wy - origin_y) / resolution))
+        mx = math.floor((wx - origin_x) / resolution)
+        my = math.floor((wy - origin_y) / resolution)
         if not (0 <= mx < size_x and 0 <= my < size_y):
             raise PlanningError(f"{name} ({wx:.3f}, {wy:.3f}) lies outside the global costmap")
         cost = int(costs[my, mx])

@@ -11,7 +11,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-
 from scipy import ndimage
 
 from nav_sim.grid import GridMap
@@ -101,7 +100,7 @@ class Lidar:
         else:
             self._free_radius = np.full(grid.size_x * grid.size_y, np.inf)
         self._step = grid.resolution
-        n = int(math.ceil(params.range_max / self._step))
+        n = math.ceil(params.range_max / self._step)
         self._samples = self._step * np.arange(1, n + 1, dtype=np.float64)
 
     def true_ranges(

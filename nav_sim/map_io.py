@@ -34,9 +34,8 @@ def _field(doc: dict, name: str, path: Path, kind: type, default: object = None)
                 raise ValueError
         elif kind is int:
             value = int(value)
-        elif kind is str:
-            if not isinstance(value, str):
-                raise ValueError
+        elif kind is str and not isinstance(value, str):
+            raise ValueError
     except (TypeError, ValueError):
         raise MapFormatError(f"{path}: field '{name}' must be a {kind.__name__}, got {value!r}") from None
     return value

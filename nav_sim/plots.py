@@ -11,12 +11,12 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.collections import LineCollection
 
-from nav_sim.grid import GridMap  # noqa: E402
-from nav_sim.simulation import RunResult  # noqa: E402
+from nav_sim.grid import GridMap
+from nav_sim.simulation import RunResult
 
 #: Modes drawn as "the learned planner drove here" markers.
 LEARNED_MODES = ("sac", "sacplanner", "learned")

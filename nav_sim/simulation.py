@@ -20,7 +20,7 @@ from nav_sim.collision import CollisionChecker
 from nav_sim.costmap import CostmapParams, CostmapSnapshot, LocalCostmap, global_costmap
 from nav_sim.global_planner import DijkstraParams, PlanningError, plan_path
 from nav_sim.grid import GridMap
-from nav_sim.inflation import InflationParams
+from nav_sim.inflation import InflationParams, footprint_radii
 from nav_sim.lidar import Lidar, LidarParams, front_distance
 from nav_sim.planners.protocol import LocalPlanner, PlannerInput
 from nav_sim.robot import RobotParams, RobotState, step_robot, transform_footprint
@@ -67,7 +67,7 @@ class SimConfig:
 def steps_per(physics_rate: float, rate: float, what: str) -> int:
     """Physics steps between two events at ``rate``; the rates must divide evenly."""
     ratio = physics_rate / rate
-    n = int(round(ratio))
+    n = round(ratio)
     if n < 1 or abs(ratio - n) > 1e-6:
         raise ValueError(f"{what} rate {rate} Hz must divide the physics rate {physics_rate} Hz")
     return n
@@ -182,7 +182,7 @@ class Simulation:
         self.rng = np.random.default_rng(episode.seed)
         self.local_costmap = LocalCostmap(episode.costmap, episode.robot.footprint, episode.world)
         self.footprint = self.local_costmap.footprint
-        _, circumscribed = _radii(episode.robot.footprint)
+        _, circumscribed = footprint_radii(episode.robot.footprint)
         self.checker = CollisionChecker(episode.world, circumscribed)
         self.lidar = Lidar(episode.lidar, episode.world)
         inflation = InflationParams(
@@ -281,7 +281,7 @@ class Simulation:
         if self.scan is None:
             return np.zeros((0, 2))
         valid = np.isfinite(self.scan)
-        x, y, yaw = self.scan_pose
+        _x, _y, yaw = self.scan_pose
         ox, oy = self.sensor_origin(self.scan_pose)
         r = self.scan[valid].astype(np.float64)
         a = yaw + self.lidar.angles[valid]
@@ -431,9 +431,3 @@ class Simulation:
             trace=self.trace(),
             meta=dict(ep.meta),
         )
-
-
-def _radii(footprint: np.ndarray) -> tuple[float, float]:
-    from nav_sim.inflation import footprint_radii
-
-    return footprint_radii(footprint)

@@ -46,8 +46,8 @@ def build_world(doc: dict[str, Any], source: str | Path = "<world>") -> GridMap:
     if width <= 0 or height <= 0:
         raise WorldFormatError(f"{source}: field 'size' must be positive")
     ox, oy = _numbers(doc.get("origin", [0.0, 0.0]), 2, f"{source}: field 'origin'")
-    size_x = int(round(width / resolution))
-    size_y = int(round(height / resolution))
+    size_x = round(width / resolution)
+    size_y = round(height / resolution)
     occupied = np.zeros((size_y, size_x), dtype=bool)
     cx = ox + (np.arange(size_x) + 0.5) * resolution
     cy = oy + (np.arange(size_y) + 0.5) * resolution

@@ -14,8 +14,9 @@ from nav_sim.simulation import ScenarioError
 
 
 def write_scenario(tmp_path, **changes):
-    doc = yaml.safe_load(open(load_scenario("C4").path))
-    world = yaml.safe_load(open(load_scenario("C4").path.parent / doc["world"]))
+    source = load_scenario("C4").path
+    doc = yaml.safe_load(source.read_text())
+    world = yaml.safe_load((source.parent / doc["world"]).read_text())
     (tmp_path / "room.yaml").write_text(yaml.safe_dump(world))
     doc["world"] = "room.yaml"
     doc.update(changes)

@@ -6,7 +6,11 @@ import numpy as np
 import pytest
 
 from nav_sim.agents import DiscAgent
-from nav_sim.collision import CollisionChecker, polygon_disc_distances, polygon_square_distances
+from nav_sim.collision import (
+    CollisionChecker,
+    polygon_disc_distances,
+    polygon_square_distances,
+)
 from nav_sim.grid import GridMap
 from nav_sim.planners.protocol import CallablePlanner
 from nav_sim.robot import JACKAL_FOOTPRINT, transform_footprint

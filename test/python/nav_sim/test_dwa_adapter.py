@@ -2,6 +2,7 @@
 
 import sys
 import types
+from typing import ClassVar
 
 import numpy as np
 import pytest
@@ -18,7 +19,7 @@ class FakeResult:
 
 
 class FakeDWAPlanner:
-    instances: list["FakeDWAPlanner"] = []
+    instances: ClassVar[list["FakeDWAPlanner"]] = []
 
     def __init__(self, params, sim_period):
         self.params, self.sim_period = params, sim_period

@@ -6,7 +6,13 @@ import math
 import numpy as np
 import pytest
 
-from nav_sim.global_planner import DijkstraParams, PlanningError, dijkstra_grid, path_length, plan_path
+from nav_sim.global_planner import (
+    DijkstraParams,
+    PlanningError,
+    dijkstra_grid,
+    path_length,
+    plan_path,
+)
 
 
 def reference_dijkstra(costs, start, params):

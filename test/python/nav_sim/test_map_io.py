@@ -5,7 +5,12 @@ import pytest
 from PIL import Image
 
 from nav_sim.grid import GridMap
-from nav_sim.map_io import MapFormatError, load_map_yaml, occupancy_from_pixels, save_map_yaml
+from nav_sim.map_io import (
+    MapFormatError,
+    load_map_yaml,
+    occupancy_from_pixels,
+    save_map_yaml,
+)
 
 
 def write_map(tmp_path, pixels, image="map.pgm", **fields):

@@ -6,7 +6,14 @@ import math
 import numpy as np
 import pytest
 
-from nav_sim.metrics import aggregate, mean_std, mode_fractions, path_length, run_metrics, smoothness
+from nav_sim.metrics import (
+    aggregate,
+    mean_std,
+    mode_fractions,
+    path_length,
+    run_metrics,
+    smoothness,
+)
 from nav_sim.report import markdown_table, write_summary
 from nav_sim.simulation import RunResult, RunTrace
 

@@ -7,7 +7,13 @@ import pytest
 
 from nav_sim.grid import GridMap
 from nav_sim.planners.protocol import CallablePlanner
-from nav_sim.robot import RobotParams, RobotState, is_convex, rectangle_footprint, step_robot
+from nav_sim.robot import (
+    RobotParams,
+    RobotState,
+    is_convex,
+    rectangle_footprint,
+    step_robot,
+)
 from nav_sim.simulation import Episode, SimConfig, Simulation
 
 

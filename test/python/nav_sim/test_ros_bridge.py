@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 import signal
@@ -77,7 +78,6 @@ def ros_env(tmp_path_factory):
 
 def test_bridge_publishes_and_the_robot_follows_cmd_vel(ros_env):
     import rospy
-    import tf2_ros
     from geometry_msgs.msg import Twist
     from nav_msgs.msg import OccupancyGrid, Odometry
     from rosgraph_msgs.msg import Clock
@@ -119,7 +119,7 @@ def test_bridge_publishes_and_the_robot_follows_cmd_vel(ros_env):
     assert len(scan.ranges) == 360 and scan.range_min == pytest.approx(0.4)
     assert scan.angle_increment == pytest.approx(math.radians(1.0))
     clocks = [c.clock.to_sec() for c in got["clock"]]
-    assert clocks[-1] > clocks[0] + 3.0 and all(b >= a for a, b in zip(clocks, clocks[1:], strict=False))
+    assert clocks[-1] > clocks[0] + 3.0 and all(b >= a for a, b in itertools.pairwise(clocks))
     frames = {(t.header.frame_id, t.child_frame_id) for m in got["tf"] for t in m.transforms}
     assert ("odom", "base_link") in frames
     static = {(t.header.frame_id, t.child_frame_id) for m in got["tf_static"] for t in m.transforms}
