@@ -29,6 +29,7 @@ class LidarParams:
         noise_std: standard deviation (m) of the Gaussian range noise.
         mount_x: forward offset (m) of the sensor from the robot origin.
         chunk: samples per ray in the first vectorised block; later blocks double (tuning only).
+        jumps: free-radius jumps along each ray before marching (tuning only).
     """
 
     fov: float = 2.0 * math.pi
@@ -39,6 +40,7 @@ class LidarParams:
     noise_std: float = 0.01
     mount_x: float = 0.0
     chunk: int = 32
+    jumps: int = 3
 
     def __post_init__(self) -> None:
         if not (0 < self.fov <= 2 * math.pi + 1e-9):
@@ -143,38 +145,46 @@ class Lidar:
         res = grid.resolution
         inv = 1.0 / res
         size_x, size_y = grid.size_x, grid.size_y
-        ranges = np.full(len(cos_t), np.inf)
+        nbeams = len(cos_t)
+        ranges = np.full(nbeams, np.inf)
         fx0 = (ox - grid.origin_x) * inv
         fy0 = (oy - grid.origin_y) * inv
-        inside = 0 <= fx0 < size_x and 0 <= fy0 < size_y
-        start = 0
-        if inside:
-            cell = int(fy0) * size_x + int(fx0)
-            if self._occ[cell]:
-                ranges[:] = 0.0
-                return ranges
-            start = int(min(self._free_radius[cell] / self._step, len(self._samples)))
-        # Distance (cells) at which each ray leaves the map for good.
+        if 0 <= fx0 < size_x and 0 <= fy0 < size_y and self._occ[int(fy0) * size_x + int(fx0)]:
+            ranges[:] = 0.0
+            return ranges
+        # Where each ray leaves the map for good (m), capped at range_max.
         with np.errstate(divide="ignore", invalid="ignore"):
             tx = np.where(cos_t > 1e-12, (size_x - fx0) / cos_t, np.where(cos_t < -1e-12, -fx0 / cos_t, np.inf))
             ty = np.where(sin_t > 1e-12, (size_y - fy0) / sin_t, np.where(sin_t < -1e-12, -fy0 / sin_t, np.inf))
-        exit_cells = np.minimum(tx, ty)
-        samples_cells = self._samples * inv
-        active = np.nonzero(exit_cells > samples_cells[start] if start < len(samples_cells) else [])[0]
+        limit = np.minimum(np.minimum(tx, ty) * res, self._samples[-1])
+        # Jump along each ray by the free radius of the cell it is in (a few times): the ray is
+        # free over each jump, so marching can start beyond it.
+        start = np.zeros(nbeams)
+        for _ in range(self.params.jumps):
+            jx = np.floor(fx0 + cos_t * start * inv).astype(np.int64)
+            jy = np.floor(fy0 + sin_t * start * inv).astype(np.int64)
+            inside = (jx >= 0) & (jy >= 0) & (jx < size_x) & (jy < size_y)
+            free = np.where(inside, self._free_radius[np.where(inside, jy * size_x + jx, 0)], np.inf)
+            start = np.minimum(start + free, limit + res)
+        # Samples stay on multiples of the step along each ray, whatever the jumps.
+        start = np.floor(start / self._step) * self._step
+        active = np.nonzero(start < limit)[0]
         stride = size_x + 2
         occ = self._occ_padded
         # One cell of free padding: index = clip(trunc(f + 1), 0, size + 1).
         px0 = np.float32(fx0 + 1.0)
         py0 = np.float32(fy0 + 1.0)
+        start_cells = (start * inv).astype(np.float32)
         chunk = max(int(self.params.chunk), 1)
-        c0 = start
-        n = len(samples_cells)
-        while c0 < n and len(active):
-            c1 = min(c0 + chunk, n)
+        k0 = 0
+        step = self._step
+        while len(active):
+            ks = np.arange(k0 + 1, k0 + chunk + 1, dtype=np.float32)
+            k0 += chunk
             chunk *= 2
-            rs = samples_cells[c0:c1].astype(np.float32)
-            fx = px0 + np.outer(cos_t[active].astype(np.float32), rs)
-            fy = py0 + np.outer(sin_t[active].astype(np.float32), rs)
+            r_cells = start_cells[active, None] + ks[None, :]
+            fx = px0 + cos_t[active, None].astype(np.float32) * r_cells
+            fy = py0 + sin_t[active, None].astype(np.float32) * r_cells
             ix = np.clip(fx.astype(np.int32), 0, size_x + 1)
             iy = np.clip(fy.astype(np.int32), 0, size_y + 1)
             hit = occ[iy * stride + ix]
@@ -183,14 +193,13 @@ class Lidar:
                 rows = np.nonzero(any_hit)[0]
                 first = hit[rows].argmax(axis=1)
                 beams = active[rows]
-                r_hit = self._samples[c0 + first]
-                ranges[beams] = self._cell_entry(
-                    ox, oy, cos_t[beams], sin_t[beams], ix[rows, first] - 1, iy[rows, first] - 1, r_hit - self._step, r_hit
+                r_hit = start[beams] + step * (k0 - len(ks) + 1 + first)
+                entry = self._cell_entry(
+                    ox, oy, cos_t[beams], sin_t[beams], ix[rows, first] - 1, iy[rows, first] - 1, r_hit - step, r_hit
                 )
+                ranges[beams] = np.where(entry <= self._samples[-1], entry, np.inf)
                 active = active[~any_hit]
-            if c1 < n:
-                active = active[exit_cells[active] > samples_cells[c1]]
-            c0 = c1
+            active = active[start[active] + step * k0 < limit[active]]
         return ranges
 
     def _cell_entry(

@@ -103,3 +103,39 @@ def test_bad_parameters_are_named():
         LidarParams(range_min=2.0, range_max=1.0)
     with pytest.raises(ValueError, match="beams"):
         LidarParams(beams=0)
+
+
+def reference_ranges(grid, x, y, yaw, angles, range_max):
+    """One beam at a time: samples every resolution from the sensor, first occupied cell, entry point."""
+    res = grid.resolution
+    out = np.full(len(angles), np.inf)
+    n = math.ceil(range_max / res)
+    for b, a in enumerate(yaw + angles):
+        c, s = math.cos(a), math.sin(a)
+        for k in range(1, n + 1):
+            r = k * res
+            mx = math.floor((x + c * r - grid.origin_x) / res)
+            my = math.floor((y + s * r - grid.origin_y) / res)
+            if 0 <= mx < grid.size_x and 0 <= my < grid.size_y and grid.occupied[my, mx]:
+                x0, y0 = grid.origin_x + mx * res, grid.origin_y + my * res
+                tx = min((x0 - x) / c, (x0 + res - x) / c) if abs(c) > 1e-12 else -math.inf
+                ty = min((y0 - y) / s, (y0 + res - y) / s) if abs(s) > 1e-12 else -math.inf
+                out[b] = min(max(max(tx, ty), r - res), r)
+                break
+    return out
+
+
+def test_vectorised_casting_matches_the_beam_by_beam_reference():
+    rng = np.random.default_rng(5)
+    for _ in range(6):
+        occ = rng.random((60, 80)) < rng.uniform(0.005, 0.06)
+        occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = True
+        grid = GridMap.from_occupied(occ, 0.05, -1.0, 0.5)
+        lidar = Lidar(LidarParams(beams=90, range_max=float(rng.uniform(1.0, 5.0)), range_min=0.0), grid)
+        for _ in range(3):
+            x, y, yaw = rng.uniform(-0.9, 2.9), rng.uniform(0.6, 3.4), rng.uniform(-3, 3)
+            if grid.is_occupied_at(x, y):
+                continue
+            got = lidar.true_ranges(x, y, yaw, *NO_AGENTS)
+            expected = reference_ranges(grid, x, y, yaw, lidar.angles, lidar.params.range_max)
+            assert np.allclose(got, expected, atol=1e-9, equal_nan=False)
