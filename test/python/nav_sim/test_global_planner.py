@@ -107,3 +107,43 @@ def test_errors_name_start_goal_and_missing_path():
         plan_path(costs, 1.0, 0.0, 0.0, (1.5, 1.5), (5.5, 1.5, 0.0))
     with pytest.raises(PlanningError, match="start .* outside"):
         plan_path(costs, 1.0, 0.0, 0.0, (-1.0, 1.5), (2.5, 1.5, 0.0))
+
+
+class CountingPlanner:
+    """Drives straight at 0.3 m/s and counts plan updates."""
+
+    name = "counting"
+
+    def __init__(self):
+        self.resets = 0
+        self.plans = []
+
+    def reset(self, plan, footprint):
+        self.resets += 1
+
+    def set_plan(self, plan):
+        self.plans.append(plan)
+
+    def compute(self, inp):
+        from nav_sim.planners.protocol import PlannerOutput
+
+        return PlannerOutput(0.3, 0.0, {"mode": "counting"})
+
+
+def test_plan_is_made_once_unless_replanning_is_asked_for():
+    from nav_sim.scenario import load_scenario
+    from nav_sim.simulation import Simulation
+
+    episode = load_scenario("C4").episode(0)
+    episode.config.time_limit = 3.0
+    once = CountingPlanner()
+    Simulation(episode).run(once)
+    assert once.resets == 1 and once.plans == []
+    import dataclasses
+
+    episode.config = dataclasses.replace(episode.config, replan_period=1.0)
+    again = CountingPlanner()
+    sim = Simulation(episode)
+    sim.run(again)
+    assert len(again.plans) == 2  # at t = 1 s and 2 s
+    assert again.plans[-1][0, 0] == pytest.approx(sim.trace().cycles[10, 1], abs=1e-9)  # starts where the robot was
