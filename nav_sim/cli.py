@@ -95,7 +95,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     """Run scenarios x planners x seeds."""
     params = _parse_params(args.planner_param)
     _check_planners(args.planner, params)
-    overrides = {"replan_period": args.replan_period} if args.replan_period else {}
+    overrides: dict[str, Any] = {"replan_period": args.replan_period} if args.replan_period else {}
+    if args.planner_rate:
+        overrides["planner_rate"] = args.planner_rate
+    if args.physics_rate:
+        overrides["physics_rate"] = args.physics_rate
     worlds = {}
     for name in args.scenario:
         try:
@@ -173,6 +177,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--seeds", type=int, default=10, help="runs per scenario and planner")
     run.add_argument("--seed-offset", type=int, default=0, help="first seed")
     run.add_argument("--replan-period", type=float, default=None, help="replan the global path every so many s")
+    run.add_argument("--planner-rate", type=float, default=None, help="planner cycles per second (default 5)")
+    run.add_argument("--physics-rate", type=float, default=None, help="physics steps per second (default 50)")
     run.add_argument("--out", required=True, help="output folder")
     run.add_argument("--no-plots", action="store_true")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
