@@ -126,7 +126,8 @@ install(TARGETS hybrid_local_planner hybrid_local_planner_ros local_planner_harn
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
 install(FILES hybrid_local_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/check_dwa_reference DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/check_dwa_reference scripts/nav_sim scripts/nav_sim_bridge
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------
 # Tests (gtest and rostest here; pytest runs through tools/run_tests.sh)
@@ -159,4 +160,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/harness_unknown_plugin.test)
   add_rostest(test/ros/dwa_drives_to_goal.test)
   add_rostest(test/ros/dwa_bad_input.test)
+  add_rostest(test/ros/nav_sim_bridge.test)
 endif()

@@ -1,7 +1,13 @@
 # hybrid_local_planner: the two commands of the README, and a few more.
 #   make test    set up from nothing (idempotent) and run every test
+#   make run     the main job: the paper's scenarios C1-C4 in the simulator, every planner, table + plots
 #   make setup   only the setup: Debian packages, venv, catkin build
-.PHONY: test setup help
+#   make bench   the benchmarks (figures, not pass/fail)
+.PHONY: test run setup bench help
+
+SEEDS ?= 10
+RESULTS ?= results/evaluation
+PLANNERS ?= dwa pure_pursuit
 
 help:
 	@sed -n 's/^#   //p' Makefile
@@ -11,3 +17,11 @@ test:
 
 setup:
 	@bash tools/setup.sh
+
+run: setup
+	@bash -c 'source tools/env.sh && python -m nav_sim run \
+		--scenario C1 --scenario C2 --scenario C3 --scenario C4 \
+		$(foreach p,$(PLANNERS),--planner $(p)) --seeds $(SEEDS) --out $(RESULTS)'
+
+bench: setup
+	@bash -c 'source tools/env.sh && for b in bench/bench_*.py; do echo "== $$b"; python "$$b" || exit 1; done'
