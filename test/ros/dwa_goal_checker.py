@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 import threading
 import time
@@ -24,8 +25,8 @@ YAW_TOLERANCE = 0.2
 def l_shaped_plan(step: float = 0.05) -> Path:
     path = Path()
     path.header.frame_id = "odom"
-    for (x0, y0), (x1, y1) in zip(WAYPOINTS, WAYPOINTS[1:]):
-        n = int(round(math.hypot(x1 - x0, y1 - y0) / step))
+    for (x0, y0), (x1, y1) in itertools.pairwise(WAYPOINTS):
+        n = round(math.hypot(x1 - x0, y1 - y0) / step)
         yaw = math.atan2(y1 - y0, x1 - x0)
         for i in range(n):
             p = PoseStamped()

@@ -3,7 +3,6 @@
 
 from __future__ import annotations
 
-import math
 import os
 import sys
 import unittest
@@ -12,7 +11,7 @@ import rospy
 import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import harness_fixture as fx  # noqa: E402
+import harness_fixture as fx
 
 FREQUENCY = 10.0
 

@@ -69,7 +69,7 @@ class PointRobot:
         self.odom_pub.publish(odom)
 
     def publish_grid(self) -> None:
-        cells = int(round(self.grid_size / self.resolution))
+        cells = round(self.grid_size / self.resolution)
         ox = math.floor((self.x - self.grid_size / 2) / self.resolution) * self.resolution
         oy = math.floor((self.y - self.grid_size / 2) / self.resolution) * self.resolution
         costs = np.zeros((cells, cells), dtype=np.uint8)

@@ -12,7 +12,6 @@ from typing import Any
 
 import numpy as np
 import pytest
-
 from conftest import reference_cases_path, require_dwa_core
 
 # Cases where the reference itself is believed wrong; each stays failing under an expected-failure test.

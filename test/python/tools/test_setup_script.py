@@ -23,7 +23,7 @@ def tool_dir(tmp_path: Path, tools: list[str]) -> Path:
 
 
 def run_setup(env: dict[str, str]) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(["/bin/bash", str(SETUP)], env=env, capture_output=True, text=True, timeout=60)
+    return subprocess.run(["/bin/bash", str(SETUP)], env=env, capture_output=True, text=True, timeout=60, check=False)
 
 
 BASIC_TOOLS = ["bash", "dirname", "nproc", "grep", "cat", "sha256sum", "cut", "id", "readlink", "mkdir", "rm", "ln"]
