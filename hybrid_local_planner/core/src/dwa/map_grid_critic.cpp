@@ -33,13 +33,16 @@ double MapGridCritic::score(const Trajectory& trajectory) const {
   const std::uint32_t obstacle = static_cast<std::uint32_t>(map.cellCount());
   const std::uint32_t unreachable = obstacle + 1;
   std::uint32_t last = 0;
-  for (const Float3& p : trajectory.points) {
+  for (std::size_t i = 0; i < trajectory.points.size(); ++i) {
+    const Float3& p = trajectory.points[i];
     double px = p[0];
     double py = p[1];
     if (x_shift_ != 0.0) {
-      const double heading = p[2];
-      px = px + x_shift_ * std::cos(heading);
-      py = py + x_shift_ * std::sin(heading);
+      double cos_th = 0.0;
+      double sin_th = 0.0;
+      pointHeadingTrig(trajectory, i, cos_th, sin_th);
+      px = px + x_shift_ * cos_th;
+      py = py + x_shift_ * sin_th;
     }
     unsigned int mx = 0;
     unsigned int my = 0;

@@ -23,7 +23,7 @@ double ObstacleCritic::scalingFactor(const Trajectory& t) const {
   return 1.0;
 }
 
-double ObstacleCritic::poseCost(double x, double y, double theta, double scale) const {
+double ObstacleCritic::poseCost(double x, double y, double cos_th, double sin_th, double scale) const {
   const CostmapView& map = *costmap_;
   unsigned int centre_x = 0;
   unsigned int centre_y = 0;
@@ -41,8 +41,6 @@ double ObstacleCritic::poseCost(double x, double y, double theta, double scale) 
     }
     outline_cost = centre_cost;
   } else {
-    const double cos_th = std::cos(theta);
-    const double sin_th = std::sin(theta);
     vertex_cells_x_.resize(n);
     vertex_cells_y_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -84,8 +82,12 @@ double ObstacleCritic::score(const Trajectory& t) const {
   }
   const double scale = scalingFactor(t);
   double cost = 0.0;
-  for (const Float3& p : t.points) {
-    const double c = poseCost(p[0], p[1], p[2], scale);
+  for (std::size_t i = 0; i < t.points.size(); ++i) {
+    const Float3& p = t.points[i];
+    double cos_th = 0.0;
+    double sin_th = 0.0;
+    pointHeadingTrig(t, i, cos_th, sin_th);
+    const double c = poseCost(p[0], p[1], cos_th, sin_th, scale);
     if (c < 0.0) {
       return c;
     }

@@ -24,13 +24,15 @@ Float3 accelerateToward(const Float3& target, const Float3& current, const Float
   return out;
 }
 
-/// One explicit Euler step with the heading at the start of the step (single-precision pose).
-Float3 integrate(const Float3& pose, const Float3& vel, double dt) {
-  const double heading = pose[2];
-  const double side_heading = M_PI_2 + heading;
+/// One explicit Euler step with the heading at the start of the step (single-precision pose), given that heading's
+/// cos and sin; the sideways axis uses cos and sin of heading + π/2 computed as such.
+Float3 integrate(const Float3& pose, const Float3& vel, double dt, double cos_heading, double sin_heading) {
+  const double side_heading = M_PI_2 + static_cast<double>(pose[2]);
+  const double side_x = vel[1] == 0.0f ? 0.0 : vel[1] * std::cos(side_heading);
+  const double side_y = vel[1] == 0.0f ? 0.0 : vel[1] * std::sin(side_heading);
   Float3 out{};
-  out[0] = static_cast<float>(pose[0] + (vel[0] * std::cos(heading) + vel[1] * std::cos(side_heading)) * dt);
-  out[1] = static_cast<float>(pose[1] + (vel[0] * std::sin(heading) + vel[1] * std::sin(side_heading)) * dt);
+  out[0] = static_cast<float>(pose[0] + (vel[0] * cos_heading + side_x) * dt);
+  out[1] = static_cast<float>(pose[1] + (vel[0] * sin_heading + side_y) * dt);
   out[2] = static_cast<float>(pose[2] + vel[2] * dt);
   return out;
 }
@@ -93,6 +95,8 @@ int TrajectoryGenerator::stepCount(const Float3& sample) const {
 bool TrajectoryGenerator::generate(const Float3& sample, Trajectory& trajectory) const {
   trajectory.cost = -1.0;
   trajectory.points.clear();
+  trajectory.cos_theta.clear();
+  trajectory.sin_theta.clear();
   const double speed = std::hypot(static_cast<double>(sample[0]), static_cast<double>(sample[1]));
   const double turn = std::fabs(static_cast<double>(sample[2]));
   const bool too_slow_translation = params_.min_vel_trans >= 0 && speed + kSpeedEpsilon < params_.min_vel_trans;
@@ -118,14 +122,22 @@ bool TrajectoryGenerator::generate(const Float3& sample, Trajectory& trajectory)
   trajectory.yv = loop_velocity[1];
   trajectory.thetav = loop_velocity[2];
 
-  trajectory.points.resize(static_cast<std::size_t>(steps));
+  const std::size_t count = static_cast<std::size_t>(steps);
+  trajectory.points.resize(count);
+  trajectory.cos_theta.resize(count);
+  trajectory.sin_theta.resize(count);
   Float3 pose = pose_;
-  for (int i = 0; i < steps; ++i) {
-    trajectory.points[static_cast<std::size_t>(i)] = pose;
+  for (std::size_t i = 0; i < count; ++i) {
+    trajectory.points[i] = pose;
+    const double heading = pose[2];
+    const double cos_heading = std::cos(heading);
+    const double sin_heading = std::sin(heading);
+    trajectory.cos_theta[i] = cos_heading;
+    trajectory.sin_theta[i] = sin_heading;
     if (!params_.use_dwa) {
       loop_velocity = accelerateToward(sample, loop_velocity, acc_limits_, dt);
     }
-    pose = integrate(pose, loop_velocity, dt);
+    pose = integrate(pose, loop_velocity, dt, cos_heading, sin_heading);
   }
   return true;
 }

@@ -42,8 +42,9 @@ class ObstacleCritic : public TrajectoryCritic {
   /// Footprint scale factor of a trajectory: 1 up to scaling_speed, then growing linearly with its speed.
   double scalingFactor(const Trajectory& trajectory) const;
 
-  /// Cost of the footprint scaled by `scale` at pose (x, y, θ): kCollision or a cost in [0, 254].
-  double poseCost(double x, double y, double theta, double scale) const;
+  /// Cost of the footprint scaled by `scale` at position (x, y) with heading given by its cos and sin:
+  /// kCollision or a cost in [0, 254].
+  double poseCost(double x, double y, double cos_th, double sin_th, double scale) const;
 
  private:
   const CostmapView* costmap_ = nullptr;

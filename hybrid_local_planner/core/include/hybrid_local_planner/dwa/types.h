@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace hybrid_local_planner {
@@ -67,7 +69,24 @@ struct Trajectory {
   double cost = -1.0;
   /// Stored points (x, y, θ), starting at the current pose; the end pose at t = sim_time is not stored.
   std::vector<Float3> points;
+  /// cos θ of each point (θ widened to double), filled by the generator so the critics need not recompute it;
+  /// empty when not filled.
+  std::vector<double> cos_theta;
+  /// sin θ of each point, as cos_theta.
+  std::vector<double> sin_theta;
 };
+
+/// cos and sin of the heading of point `i`, from the trajectory's cache when it has one.
+inline void pointHeadingTrig(const Trajectory& trajectory, std::size_t i, double& cos_th, double& sin_th) {
+  if (trajectory.cos_theta.size() == trajectory.points.size()) {
+    cos_th = trajectory.cos_theta[i];
+    sin_th = trajectory.sin_theta[i];
+  } else {
+    const double theta = trajectory.points[i][2];
+    cos_th = std::cos(theta);
+    sin_th = std::sin(theta);
+  }
+}
 
 }  // namespace dwa
 }  // namespace hybrid_local_planner
