@@ -103,6 +103,21 @@ TEST(ObstacleCritic, MaxOrSumOverPoints) {
   EXPECT_EQ(critic.score(t), ObstacleCritic::kCollision);
 }
 
+TEST(ObstacleCritic, BoundedScoringStopsOnceTheTrajectoryLoses) {
+  TestCostmap map(20, 20, 0.1);
+  map.set(5, 10, 50);
+  map.set(6, 10, 120);
+  map.set(7, 10, 254);
+  ObstacleCritic critic = obstacleCritic(&map.view, {{0.0, 0.0}});
+  const Trajectory t = trajectoryAt({{0.55f, 1.05f, 0.0f}, {0.65f, 1.05f, 0.0f}, {0.75f, 1.05f, 0.0f}});
+  struct AtLeast100 : ScoreBound {
+    bool exceeded(double partial) const override { return partial >= 100.0; }
+  };
+  // Full scoring reaches the lethal third point; bounded scoring stops at 120 on the second.
+  EXPECT_EQ(critic.score(t), ObstacleCritic::kCollision);
+  EXPECT_EQ(critic.scoreBounded(t, AtLeast100{}), 120.0);
+}
+
 TEST(MapGridCritic, ScoresLastPointAndRejectsByCode) {
   TestCostmap map(10, 10, 1.0);
   map.set(5, 0, 254);

@@ -113,8 +113,10 @@ TEST(DwaPlanner, OccdistZeroDisablesCollisionChecking) {
 /// Critic with a fixed score per sample index (by xv), for the scoring framework.
 class TableCritic : public TrajectoryCritic {
  public:
-  explicit TableCritic(std::vector<double> scores) : scores_(std::move(scores)) {}
+  explicit TableCritic(std::vector<double> scores, bool expensive = false)
+      : scores_(std::move(scores)), expensive_(expensive) {}
   std::string name() const override { return "table"; }
+  bool expensive() const override { return expensive_; }
   double score(const Trajectory& t) const override {
     ++calls;
     return scores_[static_cast<std::size_t>(t.xv * 10.0f + 0.5f)];
@@ -123,6 +125,7 @@ class TableCritic : public TrajectoryCritic {
 
  private:
   std::vector<double> scores_;
+  bool expensive_;
 };
 
 TEST(ScoredSamplingPlanner, FirstLowestWinsAndLosersStopEarly) {
@@ -139,15 +142,15 @@ TEST(ScoredSamplingPlanner, FirstLowestWinsAndLosersStopEarly) {
   TrajectoryGenerator gen;
   gen.initialise({0, 0, 0}, {0.3f, 0, 0}, {1, 0, 0}, p, 0.05);
   ASSERT_EQ(gen.samples().size(), 5u);  // vx 0.1 … 0.5
-  // Samples 0.1 … 0.5 score 3, 2, 2, -6, 5 on the first critic and 1 on the second.
+  // Samples 0.1 … 0.5 score 3, 2, 2, -6, 5 on the first critic and 1 on the second (an expensive one).
   TableCritic first({0, 3, 2, 2, -6, 5});
-  TableCritic second({0, 1, 1, 1, 1, 1});
+  TableCritic second({0, 1, 1, 1, 1, 1}, true);
   ScoredSamplingPlanner scorer({&first, &second});
   Trajectory best;
   ASSERT_TRUE(scorer.findBestTrajectory(gen, best, nullptr));
   EXPECT_FLOAT_EQ(best.xv, 0.2f);  // 3 for both 0.2 and 0.3: the earlier one wins
   EXPECT_EQ(best.cost, 3.0);
-  // Sample 0.5 scores 5 > best 3 on the first critic and is not scored by the second.
+  // Sample 0.4 fails on the first critic and sample 0.5 scores 5 > best 3 on it: neither reaches the second.
   EXPECT_EQ(second.calls, 3);
   std::vector<SampleRecord> all;
   second.calls = 0;
@@ -158,6 +161,25 @@ TEST(ScoredSamplingPlanner, FirstLowestWinsAndLosersStopEarly) {
   EXPECT_EQ(all[4].cost, 6.0);  // full cost without early exit
   EXPECT_EQ(scorer.outcomes().valid, 4u);
   EXPECT_EQ(scorer.outcomes().by_code[6], 1u);
+}
+
+TEST(ScoredSamplingPlanner, InvalidCodeIsThatOfTheFirstFailingCriticInOrder) {
+  // The expensive critic comes first and fails with −6; the cheap one after it fails with −3. Whether or not an
+  // early exit is possible (best −1 or 10), the code is −6.
+  TableCritic expensive_first({0, -6, 1, 1, 1, 1}, true);
+  TableCritic cheap_second({0, -3, -3, 1, 1, 1});
+  ScoredSamplingPlanner scorer({&expensive_first, &cheap_second});
+  Trajectory t;
+  t.xv = 0.1f;
+  EXPECT_EQ(scorer.scoreTrajectory(t, -1.0), -6.0);
+  EXPECT_EQ(scorer.scoreTrajectory(t, 10.0), -6.0);
+  t.xv = 0.2f;
+  EXPECT_EQ(scorer.scoreTrajectory(t, -1.0), -3.0);
+  EXPECT_EQ(scorer.scoreTrajectory(t, 10.0), -3.0);
+  // Valid totals are the same either way: 1·1 + 1·1.
+  t.xv = 0.3f;
+  EXPECT_EQ(scorer.scoreTrajectory(t, -1.0), 2.0);
+  EXPECT_EQ(scorer.scoreTrajectory(t, 10.0), 2.0);
 }
 
 TEST(ScoredSamplingPlanner, ZeroScaleCriticIsSkipped) {

@@ -1,7 +1,8 @@
 """Agreement of the DWA core with the real ROS DWA planner on the recorded reference states.
 
 One test per case (the case id is the test id): same validity, same command (float32, 1e-9), cost within 1e-6
-relative, the full sample list, and for goal-reached states the stop/rotate result.
+relative, the full sample list, the winner's trajectory, the same decision with early exits on, and for
+goal-reached states the stop/rotate result.
 """
 
 from __future__ import annotations
@@ -62,6 +63,13 @@ def test_reference_case(case: dict[str, Any] | None, check_module: ModuleType) -
     if expected["valid"]:
         assert len(best.trajectory) == expected["traj_points"]
         assert check.same_command(best.trajectory[-1], expected["traj_end"])
+
+    # The normal search (early exits on) must decide exactly the same as the exhaustive one.
+    fast = planner.find_best_path(case["pose"], case["velocity"], plan=plan, all_samples=False)
+    assert fast.valid == best.valid
+    assert fast.cmd == best.cmd
+    assert fast.cost == best.cost
+    assert np.array_equal(fast.trajectory, best.trajectory)
 
     if expected["position_reached"]:
         reference_stop = expected["stop_rotate"]

@@ -77,6 +77,13 @@ double ObstacleCritic::poseCost(double x, double y, double cos_th, double sin_th
 }
 
 double ObstacleCritic::score(const Trajectory& t) const {
+  struct NeverExceeded : ScoreBound {
+    bool exceeded(double) const override { return false; }
+  };
+  return scoreBounded(t, NeverExceeded{});
+}
+
+double ObstacleCritic::scoreBounded(const Trajectory& t, const ScoreBound& bound) const {
   if (footprint_.empty()) {
     return kEmptyFootprint;
   }
@@ -91,7 +98,14 @@ double ObstacleCritic::score(const Trajectory& t) const {
     if (c < 0.0) {
       return c;
     }
-    cost = sum_scores_ ? cost + c : std::max(cost, c);
+    const double updated = sum_scores_ ? cost + c : std::max(cost, c);
+    if (updated > cost) {
+      cost = updated;
+      // The aggregate never decreases, so once it alone makes the trajectory lose, the rest cannot matter.
+      if (bound.exceeded(cost)) {
+        return cost;
+      }
+    }
   }
   return cost;
 }

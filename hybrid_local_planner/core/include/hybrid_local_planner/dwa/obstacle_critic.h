@@ -23,6 +23,8 @@ class ObstacleCritic : public TrajectoryCritic {
 
   std::string name() const override { return "obstacle"; }
   double score(const Trajectory& trajectory) const override;
+  bool expensive() const override { return true; }
+  double scoreBounded(const Trajectory& trajectory, const ScoreBound& bound) const override;
 
   /// Costmap to check against; must outlive the scoring.
   void setCostmap(const CostmapView* costmap) { costmap_ = costmap; }

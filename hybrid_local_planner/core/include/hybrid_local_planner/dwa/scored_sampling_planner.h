@@ -45,8 +45,11 @@ class ScoredSamplingPlanner {
   bool prepare();
 
   /**
-   * Total cost of one trajectory.
-   * @param best_cost current best total; when > 0 scoring stops once the partial total exceeds it
+   * Total cost of one trajectory, or a negative code. When best_cost > 0 a trajectory that cannot beat it may get
+   * any value above best_cost instead of its full total (cheap critics are then evaluated first, expensive ones
+   * last with an early stop). Valid totals are always summed in the fixed critic order, and the code of an
+   * invalid trajectory is always that of the first failing critic in that order.
+   * @param best_cost current best total (≤ 0: no early exit)
    */
   double scoreTrajectory(const Trajectory& trajectory, double best_cost) const;
 
@@ -68,7 +71,12 @@ class ScoredSamplingPlanner {
 
  private:
   std::vector<TrajectoryCritic*> critics_;
+  double scoreInOrder(const Trajectory& trajectory) const;
+  double scoreCheapFirst(const Trajectory& trajectory, double best_cost) const;
+
   SampleOutcomes outcomes_;
+  // Raw scores of the trajectory being scored, per critic (0 for skipped or not yet scored ones).
+  mutable std::vector<double> raw_;
   Trajectory candidate_;
   Trajectory leader_;
 };
