@@ -12,16 +12,14 @@ void MapGrid::reset(const CostmapView& costmap) {
   size_y_ = costmap.size_y;
   cell_count_ = costmap.cellCount();
   distance_.assign(cell_count_, static_cast<std::uint32_t>(cell_count_ + 1));
-  marked_.assign(cell_count_, 0);
   queue_.clear();
   queue_.reserve(cell_count_);
   seed_count_ = 0;
 }
 
-void MapGrid::seed(std::size_t index) {
+void MapGrid::seed(std::size_t index, unsigned int mx) {
   distance_[index] = 0;
-  marked_[index] = 1;
-  queue_.push_back(static_cast<std::uint32_t>(index));
+  queue_.push_back({static_cast<std::uint32_t>(index), mx});
   ++seed_count_;
 }
 
@@ -32,7 +30,7 @@ bool MapGrid::computeFromPath(const CostmapView& costmap, const Plan& plan) {
     unsigned int mx = 0;
     unsigned int my = 0;
     if (costmap.worldToMap(x, y, mx, my) && costmap.getCost(mx, my) != cost_values::kNoInformation) {
-      seed(costmap.index(mx, my));
+      seed(costmap.index(mx, my), mx);
       started = true;
       return true;
     }
@@ -65,43 +63,39 @@ bool MapGrid::computeFromLocalGoal(const CostmapView& costmap, const Plan& plan)
     return false;
   }
   costmap.mapToWorld(goal_mx, goal_my, goal_x_, goal_y_);
-  seed(costmap.index(goal_mx, goal_my));
+  seed(costmap.index(goal_mx, goal_my), goal_mx);
   propagate(costmap);
   return true;
 }
 
 void MapGrid::propagate(const CostmapView& costmap) {
+  // A cell is marked once its distance differs from the unreachable value: seeds hold 0, reached cells their hop
+  // count, and obstacle cells next to the reached region the obstacle value.
   const std::uint32_t obstacle = static_cast<std::uint32_t>(cell_count_);
+  const std::uint32_t unmarked = obstacle + 1;
   const std::uint8_t* cost = costmap.data;
-  const std::size_t sx = size_x_;
-  const unsigned int last_col = size_x_ - 1;
-  const unsigned int last_row = size_y_ - 1;
+  const std::uint32_t sx = size_x_;
+  const std::uint32_t last_col = size_x_ - 1;
+  const std::uint32_t last_row_start = static_cast<std::uint32_t>(cell_count_) - sx;
   std::uint32_t* dist = distance_.data();
-  std::uint8_t* marked = marked_.data();
-  // Unmarked neighbours of the popped cell: obstacles get the obstacle value and stop there, others get +1.
-  auto visit = [&](std::size_t from, std::size_t to) {
-    if (marked[to]) {
+  auto visit = [&](std::uint32_t to, std::uint32_t to_x, std::uint32_t next_distance) {
+    if (dist[to] != unmarked) {
       return;
     }
-    marked[to] = 1;
     if (cost[to] >= cost_values::kInscribedInflatedObstacle) {
       dist[to] = obstacle;
       return;
     }
-    const std::uint32_t candidate = dist[from] + 1;
-    if (candidate < dist[to]) {
-      dist[to] = candidate;
-    }
-    queue_.push_back(static_cast<std::uint32_t>(to));
+    dist[to] = next_distance;
+    queue_.push_back({to, to_x});
   };
   for (std::size_t head = 0; head < queue_.size(); ++head) {
-    const std::size_t index = queue_[head];
-    const unsigned int cx = static_cast<unsigned int>(index % sx);
-    const unsigned int cy = static_cast<unsigned int>(index / sx);
-    if (cx > 0) visit(index, index - 1);
-    if (cx < last_col) visit(index, index + 1);
-    if (cy > 0) visit(index, index - sx);
-    if (cy < last_row) visit(index, index + sx);
+    const QueuedCell cell = queue_[head];
+    const std::uint32_t next_distance = dist[cell.index] + 1;
+    if (cell.x > 0) visit(cell.index - 1, cell.x - 1, next_distance);
+    if (cell.x < last_col) visit(cell.index + 1, cell.x + 1, next_distance);
+    if (cell.index >= sx) visit(cell.index - sx, cell.x, next_distance);
+    if (cell.index < last_row_start) visit(cell.index + sx, cell.x, next_distance);
   }
 }
 

@@ -65,15 +65,20 @@ class MapGrid {
 
  private:
   void reset(const CostmapView& costmap);
-  void seed(std::size_t index);
+  /// A queued cell: its index and its column.
+  struct QueuedCell {
+    std::uint32_t index;
+    std::uint32_t x;
+  };
+
+  void seed(std::size_t index, unsigned int mx);
   void propagate(const CostmapView& costmap);
 
   unsigned int size_x_ = 0;
   unsigned int size_y_ = 0;
   std::size_t cell_count_ = 0;
   std::vector<std::uint32_t> distance_;
-  std::vector<std::uint8_t> marked_;
-  std::vector<std::uint32_t> queue_;
+  std::vector<QueuedCell> queue_;
   std::size_t seed_count_ = 0;
   double goal_x_ = 0.0;
   double goal_y_ = 0.0;
