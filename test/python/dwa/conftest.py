@@ -40,7 +40,7 @@ def load_check_module() -> ModuleType:
 def require_dwa_core() -> Any:
     """The compiled module; the calling test fails (never skips) when it cannot be imported."""
     try:
-        import dwa_core as module  # noqa: PLC0415
+        import dwa_core as module
     except ImportError as error:
         pytest.fail(
             "cannot import dwa_core: build hybrid_local_planner/python and add the directory holding "

@@ -13,7 +13,6 @@ from typing import Any
 
 import numpy as np
 import pytest
-
 from conftest import reference_cases_path, require_dwa_core
 
 # Cases where the reference itself is believed wrong; each stays failing under an expected-failure test.
@@ -102,8 +101,9 @@ def _position_reached_cases() -> list[Any]:
 
 
 @pytest.mark.parametrize("case", _position_reached_cases())
-def test_full_cycle_uses_stop_rotate_when_position_reached(case: dict[str, Any] | None,
-                                                           check_module: ModuleType) -> None:
+def test_full_cycle_uses_stop_rotate_when_position_reached(
+    case: dict[str, Any] | None, check_module: ModuleType
+) -> None:
     """compute() on a fresh planner hands goal-reached states to stop/rotate with the reference's result."""
     dwa_core = require_dwa_core()
     case = _require(case)
