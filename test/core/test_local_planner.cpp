@@ -175,6 +175,14 @@ TEST_F(LocalPlannerTest, LatchKeepsStopRotateUntilNewPlan) {
   EXPECT_EQ(planner_.computeVelocityCommands({2.2, 2.0, 0.8}, {0, 0, 0}).mode, ControlMode::kDwa);
 }
 
+TEST(SimPeriod, FromControllerFrequency) {
+  EXPECT_DOUBLE_EQ(simPeriodFromControllerFrequency(true, 20.0), 0.05);
+  EXPECT_DOUBLE_EQ(simPeriodFromControllerFrequency(true, 5.0), 0.2);
+  EXPECT_DOUBLE_EQ(simPeriodFromControllerFrequency(false, 5.0), 0.05);
+  EXPECT_DOUBLE_EQ(simPeriodFromControllerFrequency(true, 0.0), 0.05);
+  EXPECT_DOUBLE_EQ(simPeriodFromControllerFrequency(true, -10.0), 0.05);
+}
+
 TEST_F(LocalPlannerTest, InvalidSimPeriodFallsBack) {
   EXPECT_EQ(planner_.setSimPeriod(-1.0).size(), 1u);
   EXPECT_EQ(planner_.simPeriod(), kDefaultSimPeriod);

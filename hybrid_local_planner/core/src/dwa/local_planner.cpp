@@ -20,6 +20,13 @@ std::string formatPoint(double x, double y) {
 
 }  // namespace
 
+double simPeriodFromControllerFrequency(bool found, double controller_frequency) {
+  if (found && std::isfinite(controller_frequency) && controller_frequency > 0.0) {
+    return 1.0 / controller_frequency;
+  }
+  return kDefaultSimPeriod;
+}
+
 const char* controlModeName(ControlMode mode) { return mode == ControlMode::kDwa ? "dwa" : "stop_rotate"; }
 
 const char* stopRotateActionName(StopRotateAction action) {

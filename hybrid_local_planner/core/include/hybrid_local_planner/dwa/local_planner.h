@@ -44,6 +44,14 @@ struct CycleResult {
 constexpr double kDefaultSimPeriod = 0.05;
 
 /**
+ * sim_period as the DWA planner derives it: 1/controller_frequency when the parameter was found (searching up
+ * the parameter tree) and is > 0, otherwise 0.05 s.
+ * @param found whether controller_frequency was found
+ * @param controller_frequency its value (Hz), ignored when not found
+ */
+double simPeriodFromControllerFrequency(bool found, double controller_frequency);
+
+/**
  * One DWAPlannerROS control cycle without ROS: input checks, plan cropping to the local window (the
  * transformGlobalPlan rule, for a plan already in the costmap frame), optional pruning, the goal checks, and then
  * either the latched stop/rotate controller (goal position reached) or DWA. A ROS adapter only converts messages,
