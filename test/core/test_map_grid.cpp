@@ -110,3 +110,63 @@ TEST(PlanUtils, DensifyInsertsEvenlySpacedPoses) {
 }  // namespace
 }  // namespace dwa
 }  // namespace hybrid_local_planner
+
+namespace hybrid_local_planner {
+namespace dwa {
+namespace {
+
+/// Seeds as path mode picks them, with or without skipping far-off runs of inserted poses.
+std::vector<std::size_t> pathSeeds(const CostmapView& map, const Plan& plan, bool use_box) {
+  std::vector<std::size_t> seeds;
+  bool started = false;
+  const WorldBox box = costmapBox(map, map.resolution);
+  visitDensifiedPlan(
+      plan, map.resolution,
+      [&](double x, double y) {
+        unsigned int mx = 0;
+        unsigned int my = 0;
+        if (map.worldToMap(x, y, mx, my) && map.getCost(mx, my) != cost_values::kNoInformation) {
+          seeds.push_back(map.index(mx, my));
+          started = true;
+          return true;
+        }
+        return !started;
+      },
+      use_box ? &box : nullptr);
+  return seeds;
+}
+
+TEST(PlanUtils, SkippingFarRunsKeepsTheSeeds) {
+  testing_support::TestCostmap map(20, 20, 0.1, 1.0, 1.0);
+  map.set(5, 5, 255);
+  map.set(6, 5, 255);
+  // Long segments that cross the map, start or end far away, pass beside it, or cross unknown cells.
+  const std::vector<Plan> plans = {
+      {{-20.0, 2.05, 0}, {25.0, 2.05, 0}},
+      {{-20.0, 1.55, 0}, {1.5, 1.55, 0}, {40.0, -30.0, 0}},
+      {{1.5, 1.5, 0}, {1.5, 2.5, 0}, {-30.0, 2.5, 0}, {2.5, 2.5, 0}},
+      {{-10.0, -10.0, 0}, {13.0, 13.0, 0}},
+      {{-10.0, 0.5, 0}, {13.0, 0.5, 0}, {2.0, 2.0, 0}},
+      {{1.05, -30.0, 0}, {1.05, 30.0, 0}},
+  };
+  for (std::size_t k = 0; k < plans.size(); ++k) {
+    EXPECT_EQ(pathSeeds(map.view, plans[k], true), pathSeeds(map.view, plans[k], false)) << "plan " << k;
+  }
+  EXPECT_FALSE(pathSeeds(map.view, plans[0], true).empty());
+}
+
+TEST(MapGrid, FarAwayPlanPoseDoesNotBlock) {
+  testing_support::TestCostmap map(20, 20, 0.1);
+  MapGrid grid;
+  // The second pose is 1e9 m away (1e10 inserted poses without the skip); only the part on the map matters.
+  ASSERT_TRUE(grid.computeFromPath(map.view, {{0.55, 0.55, 0}, {1.0e9, 0.55, 0}}));
+  EXPECT_EQ(grid.distance(19, 5), 0.0);
+  EXPECT_EQ(grid.distance(19, 7), 2.0);
+  ASSERT_TRUE(grid.computeFromLocalGoal(map.view, {{0.55, 0.55, 0}, {1.0e9, 0.55, 0}}));
+  EXPECT_EQ(grid.distance(19, 5), 0.0);
+  EXPECT_EQ(grid.distance(0, 5), 19.0);
+}
+
+}  // namespace
+}  // namespace dwa
+}  // namespace hybrid_local_planner

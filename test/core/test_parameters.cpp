@@ -91,6 +91,17 @@ TEST(Parameters, RestoreDefaultsKeepsPrivateParameters) {
   EXPECT_FALSE(p.restore_defaults);
 }
 
+TEST(Parameters, CostlySettingsAreKeptWithAWarning) {
+  DwaParameters p;
+  p.sim_time = 1000.0;  // 0.55 · 1000 / 0.025 = 22000 steps
+  p.vth_samples = 5000;  // 3 · 10 · 5000 = 150000 samples
+  const std::vector<std::string> w = validateParameters(p);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NE(w[0].find("22000 simulation steps"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("150000 velocity samples"), std::string::npos) << w[1];
+  EXPECT_EQ(p.sim_time, 1000.0);
+}
+
 TEST(Parameters, ValidValuesGiveNoWarnings) {
   DwaParameters p;
   EXPECT_TRUE(validateParameters(p).empty());

@@ -26,6 +26,7 @@ void MapGrid::seed(std::size_t index, unsigned int mx) {
 bool MapGrid::computeFromPath(const CostmapView& costmap, const Plan& plan) {
   reset(costmap);
   bool started = false;
+  const WorldBox box = costmapBox(costmap, costmap.resolution);
   visitDensifiedPlan(plan, costmap.resolution, [&](double x, double y) {
     unsigned int mx = 0;
     unsigned int my = 0;
@@ -35,7 +36,7 @@ bool MapGrid::computeFromPath(const CostmapView& costmap, const Plan& plan) {
       return true;
     }
     return !started;
-  });
+  }, &box);
   if (!started) {
     return false;
   }
@@ -48,6 +49,7 @@ bool MapGrid::computeFromLocalGoal(const CostmapView& costmap, const Plan& plan)
   bool started = false;
   unsigned int goal_mx = 0;
   unsigned int goal_my = 0;
+  const WorldBox box = costmapBox(costmap, costmap.resolution);
   visitDensifiedPlan(plan, costmap.resolution, [&](double x, double y) {
     unsigned int mx = 0;
     unsigned int my = 0;
@@ -58,7 +60,7 @@ bool MapGrid::computeFromLocalGoal(const CostmapView& costmap, const Plan& plan)
       return true;
     }
     return !started;
-  });
+  }, &box);
   if (!started) {
     return false;
   }

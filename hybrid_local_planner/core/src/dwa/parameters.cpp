@@ -1,5 +1,6 @@
 #include "hybrid_local_planner/dwa/parameters.h"
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <limits>
@@ -183,6 +184,18 @@ std::vector<std::string> validateParameters(DwaParameters& params) {
       warnings.push_back(std::string("DWA parameter ") + name + " = 0 gives no finite step count; using the default " +
                          formatNumber(params.*granularity));
     }
+  }
+  // Legal but very costly settings are kept, with a warning that says why planning will be slow.
+  const double steps = std::max(params.max_vel_trans * params.sim_time / params.sim_granularity,
+                                params.max_vel_theta * params.sim_time / params.angular_sim_granularity);
+  if (steps > 10000.0) {
+    warnings.push_back("DWA parameters give up to " + formatNumber(std::ceil(steps)) +
+                       " simulation steps per trajectory (sim_time / sim_granularity); planning will be slow");
+  }
+  const double samples = static_cast<double>(params.vx_samples) * params.vy_samples * params.vth_samples;
+  if (samples > 100000.0) {
+    warnings.push_back("DWA parameters give " + formatNumber(samples) +
+                       " velocity samples per cycle (vx_samples * vy_samples * vth_samples); planning will be slow");
   }
   return warnings;
 }

@@ -25,18 +25,73 @@ Plan cropPlanToWindow(const Plan& plan, const Pose2D& robot, double radius);
  */
 std::size_t prunePlan(const Pose2D& robot, Plan& local_plan, Plan& global_plan);
 
+/// Axis-aligned world rectangle [min_x, max_x] × [min_y, max_y].
+struct WorldBox {
+  /// Smallest x (m).
+  double min_x;
+  /// Largest x (m).
+  double max_x;
+  /// Smallest y (m).
+  double min_y;
+  /// Largest y (m).
+  double max_y;
+};
+
+/// The costmap's area grown by `margin` on every side.
+inline WorldBox costmapBox(const CostmapView& costmap, double margin) {
+  return {costmap.origin_x - margin, costmap.origin_x + costmap.size_x * costmap.resolution + margin,
+          costmap.origin_y - margin, costmap.origin_y + costmap.size_y * costmap.resolution + margin};
+}
+
+/**
+ * Range of the parameter t ∈ [0, 1] for which (x0 + t·dx, y0 + t·dy) lies inside `box`; false when it never does.
+ */
+inline bool segmentInBox(double x0, double y0, double dx, double dy, const WorldBox& box, double& t_lo,
+                         double& t_hi) {
+  t_lo = 0.0;
+  t_hi = 1.0;
+  const double starts[2] = {x0, y0};
+  const double deltas[2] = {dx, dy};
+  const double lows[2] = {box.min_x, box.min_y};
+  const double highs[2] = {box.max_x, box.max_y};
+  for (int axis = 0; axis < 2; ++axis) {
+    if (deltas[axis] == 0.0) {
+      if (starts[axis] < lows[axis] || starts[axis] > highs[axis]) {
+        return false;
+      }
+      continue;
+    }
+    double a = (lows[axis] - starts[axis]) / deltas[axis];
+    double b = (highs[axis] - starts[axis]) / deltas[axis];
+    if (a > b) {
+      const double swap = a;
+      a = b;
+      b = swap;
+    }
+    t_lo = a > t_lo ? a : t_lo;
+    t_hi = b < t_hi ? b : t_hi;
+  }
+  return t_lo <= t_hi;
+}
+
 /**
  * Visits the poses of the densified plan (see densifyPlan) in order without storing them; `visit(x, y)` returns
- * false to stop early. Lets a far-away pose be handled without materialising millions of points.
+ * false to stop early.
+ *
+ * With `box`, a long run of inserted poses lying outside the box is represented by visiting its first pose only:
+ * for a visitor to which every pose outside the box means the same ("not on the map"), the outcome is that of the
+ * full visit, and a far-away plan pose costs no more than the part of its segment near the map.
  */
 template <typename Visitor>
-void visitDensifiedPlan(const Plan& plan, double resolution, Visitor&& visit) {
+void visitDensifiedPlan(const Plan& plan, double resolution, Visitor&& visit, const WorldBox* box = nullptr) {
   if (plan.empty()) {
     return;
   }
   if (!visit(plan.front().x, plan.front().y)) {
     return;
   }
+  // Segments with fewer inserted poses are visited pose by pose.
+  constexpr double kShortSegmentSteps = 64.0;
   const double min_sq = resolution * resolution;
   double last_x = plan.front().x;
   double last_y = plan.front().y;
@@ -48,10 +103,37 @@ void visitDensifiedPlan(const Plan& plan, double resolution, Visitor&& visit) {
       const double steps = std::ceil(std::sqrt(sq) / resolution);
       const double step_x = (x - last_x) / steps;
       const double step_y = (y - last_y) / steps;
-      for (double j = 1; j < steps; ++j) {
+      double first = 1.0;
+      double last = steps - 1.0;
+      bool outside_before = false;
+      bool outside_after = false;
+      if (box != nullptr && steps > kShortSegmentSteps) {
+        double t_lo = 0.0;
+        double t_hi = 0.0;
+        if (segmentInBox(last_x, last_y, x - last_x, y - last_y, *box, t_lo, t_hi)) {
+          // Two poses of slack on each side keep rounding from cutting off a pose inside the box.
+          first = std::fmax(1.0, std::floor(t_lo * steps) - 2.0);
+          last = std::fmin(steps - 1.0, std::ceil(t_hi * steps) + 2.0);
+        } else {
+          first = steps;
+          last = steps - 1.0;
+        }
+        outside_before = first > 1.0;
+        outside_after = last < steps - 1.0 && last >= first;
+        if (first > last) {
+          outside_before = true;  // the whole run of inserted poses lies outside
+        }
+      }
+      if (outside_before && !visit(last_x + step_x, last_y + step_y)) {
+        return;
+      }
+      for (double j = first; j <= last; ++j) {
         if (!visit(last_x + j * step_x, last_y + j * step_y)) {
           return;
         }
+      }
+      if (outside_after && !visit(last_x + (last + 1.0) * step_x, last_y + (last + 1.0) * step_y)) {
+        return;
       }
     }
     if (!visit(x, y)) {
