@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "test_helpers.h"
+#include "test_support.h"
 
 namespace hybrid_local_planner {
 namespace dwa {

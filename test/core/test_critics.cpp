@@ -7,7 +7,7 @@
 #include "hybrid_local_planner/dwa/obstacle_critic.h"
 #include "hybrid_local_planner/dwa/oscillation_critic.h"
 #include "hybrid_local_planner/dwa/twirling_critic.h"
-#include "test_helpers.h"
+#include "test_support.h"
 
 namespace hybrid_local_planner {
 namespace dwa {

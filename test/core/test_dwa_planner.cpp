@@ -2,7 +2,7 @@
 
 #include "hybrid_local_planner/dwa/dwa_planner.h"
 #include "hybrid_local_planner/dwa/scored_sampling_planner.h"
-#include "test_helpers.h"
+#include "test_support.h"
 
 namespace hybrid_local_planner {
 namespace dwa {

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "hybrid_local_planner/dwa/local_planner.h"
-#include "test_helpers.h"
+#include "test_support.h"
 
 namespace hybrid_local_planner {
 namespace dwa {

@@ -2,7 +2,7 @@
 
 #include "hybrid_local_planner/dwa/map_grid.h"
 #include "hybrid_local_planner/dwa/plan_utils.h"
-#include "test_helpers.h"
+#include "test_support.h"
 
 namespace hybrid_local_planner {
 namespace dwa {

@@ -4,7 +4,7 @@
 
 #include "hybrid_local_planner/dwa/angles.h"
 #include "hybrid_local_planner/dwa/plan_utils.h"
-#include "test_helpers.h"
+#include "test_support.h"
 
 namespace hybrid_local_planner {
 namespace dwa {

@@ -1,4 +1,4 @@
-"""Shared helpers of the DWA core tests: locating the fixtures and loading the module and the check command."""
+"""Shared support for the DWA core tests: locating the fixtures and loading the module and the check command."""
 
 from __future__ import annotations
 
@@ -50,7 +50,7 @@ def require_dwa_core() -> Any:
     return module
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def check_module() -> ModuleType:
     """The reference check command as a module."""
     return load_check_module()
