@@ -114,3 +114,35 @@ def test_full_cycle_uses_stop_rotate_when_position_reached(
     assert result.mode == "stop_rotate"
     assert result.valid == reference_stop["ok"]
     assert check_module.same_command(result.cmd, reference_stop["cmd"]), (result.cmd, reference_stop["cmd"])
+
+
+def _cropped_cases() -> list[Any]:
+    """Cases whose plan was cut by the transformGlobalPlan rule and whose goal position is not reached."""
+    skipped_tags = {"edge:uncropped", "edge:plan_off_map"}
+    return [
+        p
+        for p in CASES
+        if p.values[0] is not None
+        and not skipped_tags.intersection(p.values[0]["tags"])
+        and not p.values[0]["expected"]["position_reached"]
+    ] or [pytest.param(None, id="reference-file-missing")]
+
+
+@pytest.mark.parametrize("case", _cropped_cases())
+def test_full_cycle_matches_reference_on_cropped_plans(case: dict[str, Any] | None, check_module: ModuleType) -> None:
+    """compute() (crop, then DWA) decides as the reference; cropping an already cropped plan keeps all of it."""
+    dwa_core = require_dwa_core()
+    case = _require(case)
+    expected = case["expected"]
+    planner = check_module.make_planner(dwa_core, case)
+    plan = np.asarray(case["plan"], dtype=float).reshape(-1, 3)
+    planner.set_plan(plan)
+    result = planner.compute(case["pose"], case["velocity"])
+    assert result.mode == "dwa"
+    assert result.valid == expected["valid"], result.message
+    assert check_module.same_command(result.cmd, expected["cmd"])
+    if result.valid:
+        assert check_module.same_cost(result.cost, expected["cost"])
+        assert np.array_equal(result.local_plan, plan)
+    else:
+        assert result.message != ""
