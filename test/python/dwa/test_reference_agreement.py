@@ -8,12 +8,11 @@ goal-reached states the stop/rotate result.
 from __future__ import annotations
 
 import json
-from types import ModuleType
 from typing import Any
 
 import numpy as np
 import pytest
-from conftest import reference_cases_path, require_dwa_core
+from dwa_test_support import load_check_module, reference_cases_path, require_dwa_core
 
 # Cases where the reference itself is believed wrong; each stays failing under an expected-failure test.
 REFERENCE_BELIEVED_WRONG: dict[str, str] = {}
@@ -29,6 +28,7 @@ def _load_cases() -> list[Any]:
 
 
 CASES = _load_cases()
+check_module = load_check_module()
 
 
 def _require(case: dict[str, Any] | None) -> dict[str, Any]:
@@ -38,7 +38,7 @@ def _require(case: dict[str, Any] | None) -> dict[str, Any]:
 
 
 @pytest.mark.parametrize("case", CASES)
-def test_reference_case(case: dict[str, Any] | None, check_module: ModuleType) -> None:
+def test_reference_case(case: dict[str, Any] | None) -> None:
     """The core reproduces validity, command, cost, every sample cost and the stop/rotate result."""
     dwa_core = require_dwa_core()
     case = _require(case)
@@ -86,7 +86,7 @@ if REFERENCE_BELIEVED_WRONG:
             for case_id, reason in REFERENCE_BELIEVED_WRONG.items()
         ],
     )
-    def test_reference_believed_wrong(case_id: str, check_module: ModuleType) -> None:
+    def test_reference_believed_wrong(case_id: str) -> None:
         """Cases where the reference is believed wrong: they must keep failing (strict expected failure)."""
         dwa_core = require_dwa_core()
         with reference_cases_path().open() as handle:
@@ -101,9 +101,7 @@ def _position_reached_cases() -> list[Any]:
 
 
 @pytest.mark.parametrize("case", _position_reached_cases())
-def test_full_cycle_uses_stop_rotate_when_position_reached(
-    case: dict[str, Any] | None, check_module: ModuleType
-) -> None:
+def test_full_cycle_uses_stop_rotate_when_position_reached(case: dict[str, Any] | None) -> None:
     """compute() on a fresh planner hands goal-reached states to stop/rotate with the reference's result."""
     dwa_core = require_dwa_core()
     case = _require(case)
@@ -129,7 +127,7 @@ def _cropped_cases() -> list[Any]:
 
 
 @pytest.mark.parametrize("case", _cropped_cases())
-def test_full_cycle_matches_reference_on_cropped_plans(case: dict[str, Any] | None, check_module: ModuleType) -> None:
+def test_full_cycle_matches_reference_on_cropped_plans(case: dict[str, Any] | None) -> None:
     """compute() (crop, then DWA) decides as the reference; cropping an already cropped plan keeps all of it."""
     dwa_core = require_dwa_core()
     case = _require(case)

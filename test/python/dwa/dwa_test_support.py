@@ -1,4 +1,4 @@
-"""Shared support for the DWA core tests: locating the fixtures and loading the module and the check command."""
+"""Support for the DWA core tests: locating the fixtures and loading the module and the check command."""
 
 from __future__ import annotations
 
@@ -48,9 +48,3 @@ def require_dwa_core() -> Any:
             pytrace=False,
         )
     return module
-
-
-@pytest.fixture(scope="module")
-def check_module() -> ModuleType:
-    """The reference check command as a module."""
-    return load_check_module()
