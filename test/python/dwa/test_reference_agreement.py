@@ -59,6 +59,13 @@ def test_reference_case(case: dict[str, Any] | None) -> None:
         assert np.array_equal(samples[:, :3].astype(np.float32), reference[:, :3].astype(np.float32))
         for ours, theirs in zip(samples[:, 3], reference[:, 3]):
             assert check.same_cost(float(ours), float(theirs)), (ours, theirs)
+    if expected["samples_cmd"] is not None:
+        assert len(best.sample_commands) == len(expected["samples_cmd"])
+        for ours, theirs in zip(best.sample_commands, expected["samples_cmd"]):
+            if theirs is None:
+                assert np.all(np.isnan(ours))
+            else:
+                assert check.same_command(ours, theirs), (ours, theirs)
     if expected["valid"]:
         assert len(best.trajectory) == expected["traj_points"]
         assert check.same_command(best.trajectory[-1], expected["traj_end"])
