@@ -134,7 +134,7 @@ std::string DwaLocalPlanner::describeFailure(const BestPath& best) const {
   out << o.rejected << " rejected by the generator";
   const char* names[10] = {"other",
                            "",
-                           "end on an unreachable grid cell",
+                           "on an unreachable grid cell",
                            "on an obstacle grid cell",
                            "off the map",
                            "forbidden by oscillation flags",
