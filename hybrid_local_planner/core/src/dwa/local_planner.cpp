@@ -20,6 +20,13 @@ std::string formatPoint(double x, double y) {
 
 }  // namespace
 
+double simPeriodFromControllerFrequency(bool found, double controller_frequency) {
+  if (found && std::isfinite(controller_frequency) && controller_frequency > 0.0) {
+    return 1.0 / controller_frequency;
+  }
+  return kDefaultSimPeriod;
+}
+
 const char* controlModeName(ControlMode mode) { return mode == ControlMode::kDwa ? "dwa" : "stop_rotate"; }
 
 const char* stopRotateActionName(StopRotateAction action) {
@@ -127,7 +134,7 @@ std::string DwaLocalPlanner::describeFailure(const BestPath& best) const {
   out << o.rejected << " rejected by the generator";
   const char* names[10] = {"other",
                            "",
-                           "end on an unreachable grid cell",
+                           "on an unreachable grid cell",
                            "on an obstacle grid cell",
                            "off the map",
                            "forbidden by oscillation flags",
