@@ -12,11 +12,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-<<<<<<< HEAD
-from conftest import CHECK_SCRIPT, reference_cases_path, require_dwa_core
-=======
 from dwa_test_support import CHECK_SCRIPT, reference_cases_path, require_dwa_core
->>>>>>> dwa
 
 FOOTPRINT = np.array([[-0.2, -0.2], [-0.2, 0.2], [0.2, 0.2], [0.2, -0.2]])
 
