@@ -128,9 +128,18 @@ def barn_score(success: bool, traversal_time: float, optimal: float) -> float:
     return optimal / min(max(traversal_time, 2.0 * optimal), 8.0 * optimal)
 
 
-def barn_episode(world: int, seed: int = 0) -> Episode:
+def barn_episode(world: int, seed: int = 0, known_map: bool = False, replan_period: float = 1.0) -> Episode:
     """Episode for one BARN trial: challenge start and goal, 1 m success radius, 100 s limit,
-    a Jackal with a 270 degree planar laser (720 beams, 0.1 m minimum range)."""
+    a Jackal with a 270 degree planar laser (720 beams, 0.1 m minimum range).
+
+    Args:
+        world: world index 0..299.
+        seed: trial seed (sensor noise).
+        known_map: give the robot the world's map. The challenge does not: by default both
+            costmaps learn the obstacles from the laser and the global path is replanned every
+            ``replan_period`` seconds on what has been seen.
+        replan_period: replanning period (s) when the map is not known.
+    """
     index = _check_index(world)
     return Episode(
         name=f"barn_{index:03d}",
@@ -142,6 +151,11 @@ def barn_episode(world: int, seed: int = 0) -> Episode:
         robot=RobotParams(),
         lidar=LidarParams(fov=math.radians(270.0), beams=720, range_min=0.1, range_max=10.0, noise_std=0.01),
         costmap=CostmapParams(),
-        config=SimConfig(time_limit=TIME_LIMIT, goal_radius=SUCCESS_RADIUS),
-        meta={"world": index, "optimal_time": optimal_time(index)},
+        config=SimConfig(
+            time_limit=TIME_LIMIT,
+            goal_radius=SUCCESS_RADIUS,
+            known_map=known_map,
+            replan_period=None if known_map else replan_period,
+        ),
+        meta={"world": index, "optimal_time": optimal_time(index), "known_map": known_map},
     )

@@ -135,7 +135,8 @@ def cmd_barn(args: argparse.Namespace) -> int:
     params = _parse_params(args.planner_param)
     _check_planners(args.planner, params)
     worlds = _parse_worlds(args.worlds)
-    jobs = [Job(f"barn:{w}", p, t, params) for p in args.planner for w in worlds for t in range(args.trials)]
+    overrides = {"known_map": True, "replan_period": None} if args.known_map else {}
+    jobs = [Job(f"barn:{w}", p, t, params, overrides) for p in args.planner for w in worlds for t in range(args.trials)]
     results = BatchRunner().run_all(jobs, progress=not args.quiet, description="BARN")
     for r in results:
         r.scenario = "BARN"
@@ -196,6 +197,10 @@ def build_parser() -> argparse.ArgumentParser:
     barn.add_argument("--planner-param", action="append", default=[])
     barn.add_argument("--worlds", default=f"0-{NUM_WORLDS - 1}", help="e.g. 0-299 or 3,7,10-20")
     barn.add_argument("--trials", type=int, default=1)
+    barn.add_argument(
+        "--known-map", action="store_true",
+        help="give the robot the world's map (the challenge does not: by default the costmaps learn from the laser)",
+    )
     barn.add_argument("--out", required=True)
     barn.add_argument("--no-plots", action="store_true")
     barn.add_argument("--quiet", action="store_true")

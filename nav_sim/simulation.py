@@ -43,6 +43,10 @@ class SimConfig:
             (the paper's setting).
         clearance_cap: clearances above this (m) are reported as this value.
         global_inflation_radius: inflation radius (m) of the global costmap.
+        known_map: the robot knows the static map (static layers in both costmaps). When
+            false (the BARN Challenge's setting) both costmaps start empty and learn obstacles
+            from the LiDAR only; the global costmap keeps every return nearer than the
+            obstacle range, and replanning (``replan_period``) uses what was seen.
     """
 
     physics_rate: float = 50.0
@@ -52,6 +56,7 @@ class SimConfig:
     replan_period: float | None = None
     clearance_cap: float = 2.0
     global_inflation_radius: float = 0.55
+    known_map: bool = True
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.physics_rate) and self.physics_rate >= 50.0):
@@ -180,7 +185,8 @@ class Simulation:
         self.world = episode.world
         self.robot = episode.robot
         self.rng = np.random.default_rng(episode.seed)
-        self.local_costmap = LocalCostmap(episode.costmap, episode.robot.footprint, episode.world)
+        known = cfg.known_map
+        self.local_costmap = LocalCostmap(episode.costmap, episode.robot.footprint, episode.world if known else None)
         self.footprint = self.local_costmap.footprint
         _, circumscribed = footprint_radii(episode.robot.footprint)
         self.checker = CollisionChecker(episode.world, circumscribed)
@@ -188,7 +194,10 @@ class Simulation:
         inflation = InflationParams(
             self.local_costmap.inscribed_radius, cfg.global_inflation_radius, episode.costmap.cost_scaling_factor
         )
-        self.global_costs = global_costmap(episode.world, inflation)
+        self.global_inflation = inflation
+        # Obstacle cells of the map the robot knows: the true map, or what the LiDAR has shown.
+        self.known_occupied = episode.world.occupied if known else np.zeros_like(episode.world.occupied)
+        self.global_costs = self._global_costs()
         self._check_pose("start", episode.start)
         self._check_pose("goal", episode.goal)
         self.plan = self.make_plan(episode.start)
@@ -226,6 +235,11 @@ class Simulation:
                 f"scenario {self.episode.name}: {name} ({pose[0]:.3f}, {pose[1]:.3f}) lies in an obstacle "
                 f"(the footprint touches the cell at {contact.point[0]:.3f}, {contact.point[1]:.3f})"
             )
+
+    def _global_costs(self) -> np.ndarray:
+        w = self.world
+        known = GridMap.from_occupied(self.known_occupied, w.resolution, w.origin_x, w.origin_y)
+        return global_costmap(known, self.global_inflation)
 
     def make_plan(self, start: tuple[float, float, float]) -> np.ndarray:
         """Global plan from ``start`` to the goal on the global costmap."""
@@ -271,10 +285,22 @@ class Simulation:
         self.scan_pose = (s.x, s.y, s.yaw)
         t = self.time
         self._front.append((t, front_distance(self.scan, self.lidar.angles)))
+        if not self.episode.config.known_map:
+            self._learn_obstacles()
         present = [i for i, a in enumerate(self.episode.agents) if a.is_present(t)]
         for i, c in zip(present, centres, strict=True):
             self._agents.append((t, float(i), float(c[0]), float(c[1])))
         return self.scan
+
+    def _learn_obstacles(self) -> None:
+        """Mark the latest returns nearer than the obstacle range in the known map."""
+        pts = self.scan_points()
+        if len(pts) == 0:
+            return
+        ox, oy = self.sensor_origin(self.scan_pose)
+        near = np.hypot(pts[:, 0] - ox, pts[:, 1] - oy) < self.episode.costmap.obstacle_range
+        mx, my, inside = self.world.world_to_map(pts[near, 0], pts[near, 1])
+        self.known_occupied[my[inside], mx[inside]] = True
 
     def scan_points(self) -> np.ndarray:
         """Valid returns of the latest scan as (P, 2) points in the odom frame."""
@@ -370,6 +396,8 @@ class Simulation:
 
     def _replan(self, planner: LocalPlanner) -> None:
         s = self.state
+        if not self.episode.config.known_map:
+            self.global_costs = self._global_costs()
         try:
             self.plan = self.make_plan((s.x, s.y, s.yaw))
         except ScenarioError:

@@ -139,3 +139,24 @@ def test_barn_data_folder_comes_from_the_environment(monkeypatch, tmp_path):
     with pytest.raises(barn.BarnDataError, match="BARN data not found"):
         barn.barn_world(0)
     barn._load.cache_clear()
+
+
+def test_unknown_map_plans_straight_then_learns_obstacles():
+    from nav_sim.planners.pure_pursuit import PurePursuitPlanner
+
+    ep = barn.barn_episode(0)
+    assert not ep.config.known_map and ep.config.replan_period == 1.0
+    sim = Simulation(ep)
+    # Nothing known yet: the first plan is the straight line to the goal.
+    assert np.allclose(sim.plan[:, 0], barn.START[0], atol=0.08)
+    assert not sim.local_costmap.update((*barn.START[:2], 1.57), barn.START[:2], np.zeros((0, 2))).any()
+    ep.config.time_limit = 6.0
+    sim.run(PurePursuitPlanner(max_v=1.0))
+    seen = sim.known_occupied
+    # Returns land on obstacle faces (plus noise): every learned cell touches a true obstacle.
+    from scipy import ndimage
+
+    near_truth = ndimage.binary_dilation(ep.world.occupied, structure=np.ones((3, 3), bool))
+    assert seen.sum() > 100 and np.all(near_truth[seen])
+    known = Simulation(barn.barn_episode(0, known_map=True))
+    assert known.known_occupied.sum() == ep.world.occupied.sum()
