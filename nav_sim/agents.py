@@ -39,6 +39,8 @@ class DiscAgent:
     _cumulative: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+
+        """Check the fields; raise ValueError naming a bad one."""
         pts = np.asarray(self.waypoints, dtype=np.float64).reshape(-1, 2)
         if len(pts) == 0 or not np.all(np.isfinite(pts)):
             raise ValueError(f"agent '{self.name}': waypoints must be a non-empty finite (K, 2) array")

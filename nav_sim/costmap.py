@@ -59,6 +59,8 @@ class CostmapParams:
     use_static_layer: bool = True
 
     def __post_init__(self) -> None:
+
+        """Check the fields; raise ValueError naming a bad one."""
         for name in ("width", "height", "resolution"):
             value = getattr(self, name)
             if not math.isfinite(value) or value <= 0:

@@ -41,6 +41,8 @@ class GridMap:
     _occupied: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+
+        """Check the fields; raise ValueError naming a bad one."""
         occ = np.asarray(self.occupancy)
         if occ.ndim != 2 or occ.size == 0:
             raise ValueError(f"GridMap.occupancy must be a non-empty 2-D array, got shape {occ.shape}")

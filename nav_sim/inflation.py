@@ -42,6 +42,8 @@ class InflationParams:
     cost_scaling_factor: float = 10.0
 
     def __post_init__(self) -> None:
+
+        """Check the fields; raise ValueError naming a bad one."""
         for name in ("inscribed_radius", "inflation_radius", "cost_scaling_factor"):
             value = getattr(self, name)
             if not np.isfinite(value) or value < 0:

@@ -43,6 +43,8 @@ class LidarParams:
     jumps: int = 3
 
     def __post_init__(self) -> None:
+
+        """Check the fields; raise ValueError naming a bad one."""
         if not (0 < self.fov <= 2 * math.pi + 1e-9):
             raise ValueError(f"LidarParams.fov must be in (0, 2*pi], got {self.fov!r}")
         if int(self.beams) < 1:

@@ -41,6 +41,8 @@ class RobotParams:
     cmd_timeout: float = 0.5
 
     def __post_init__(self) -> None:
+
+        """Check the fields; raise ValueError naming a bad one."""
         fp = np.asarray(self.footprint, dtype=np.float64)
         if fp.ndim != 2 or fp.shape[1] != 2 or len(fp) < 3 or not np.all(np.isfinite(fp)):
             raise ValueError(f"RobotParams.footprint must be a finite (N >= 3, 2) array, got shape {fp.shape}")

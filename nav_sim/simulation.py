@@ -59,6 +59,8 @@ class SimConfig:
     known_map: bool = True
 
     def __post_init__(self) -> None:
+
+        """Check the fields; raise ValueError naming a bad one."""
         if not (math.isfinite(self.physics_rate) and self.physics_rate >= 50.0):
             raise ValueError(f"SimConfig.physics_rate must be >= 50 Hz, got {self.physics_rate!r}")
         for name in ("planner_rate", "time_limit", "goal_radius", "clearance_cap"):
