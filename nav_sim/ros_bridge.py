@@ -58,6 +58,7 @@ class SimBridge:
 
         self.rospy = rospy
         self.sim = sim
+        sim.record = False  # the node may run for hours: keep no trace
         self.params = params
         self.map_frame = str(params.get("map_frame", "map"))
         self.odom_frame = str(params.get("odom_frame", "odom"))

@@ -171,6 +171,9 @@ class Simulation:
     Args:
         episode: the world, agents, start, goal and parameters.
 
+    Attributes:
+        record: keep the per-step trace (set it false for endless runs such as the ROS bridge).
+
     Raises:
         ScenarioError: the start or goal lies in an obstacle, or no global path exists.
     """
@@ -213,6 +216,7 @@ class Simulation:
         self.message = ""
         self.collision: dict[str, Any] | None = None
         self.min_clearance = cfg.clearance_cap
+        self.record = True
         self._agent_cache: tuple[int, tuple[np.ndarray, np.ndarray]] = (-1, (np.zeros((0, 2)), np.zeros(0)))
         self._states: list[tuple[float, ...]] = [(0.0, *episode.start, 0.0, 0.0)]
         self._cycles: list[tuple[float, ...]] = []
@@ -285,13 +289,14 @@ class Simulation:
         centres, radii = self.agent_discs()
         self.scan = self.lidar.measure(s.x, s.y, s.yaw, centres, radii, self.rng)
         self.scan_pose = (s.x, s.y, s.yaw)
-        t = self.time
-        self._front.append((t, front_distance(self.scan, self.lidar.angles)))
         if not self.episode.config.known_map:
             self._learn_obstacles()
-        present = [i for i, a in enumerate(self.episode.agents) if a.is_present(t)]
-        for i, c in zip(present, centres, strict=True):
-            self._agents.append((t, float(i), float(c[0]), float(c[1])))
+        if self.record:
+            t = self.time
+            self._front.append((t, front_distance(self.scan, self.lidar.angles)))
+            present = [i for i, a in enumerate(self.episode.agents) if a.is_present(t)]
+            for i, c in zip(present, centres, strict=True):
+                self._agents.append((t, float(i), float(c[0]), float(c[1])))
         return self.scan
 
     def _learn_obstacles(self) -> None:
@@ -341,7 +346,8 @@ class Simulation:
         self.state = step_robot(self.state, cmd_v, cmd_w, self.dt, self.robot)
         self.step_index += 1
         s = self.state
-        self._states.append((self.time, s.x, s.y, s.yaw, s.v, s.w))
+        if self.record:
+            self._states.append((self.time, s.x, s.y, s.yaw, s.v, s.w))
         self._update_clearance()
         if self.done:
             return
