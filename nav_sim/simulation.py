@@ -20,7 +20,12 @@ from nav_sim.collision import CollisionChecker
 from nav_sim.costmap import CostmapParams, CostmapSnapshot, LocalCostmap, global_costmap
 from nav_sim.global_planner import DijkstraParams, PlanningError, plan_path
 from nav_sim.grid import GridMap
-from nav_sim.inflation import InflationParams, footprint_radii
+from nav_sim.inflation import (
+    INSCRIBED_INFLATED_OBSTACLE,
+    NO_INFORMATION,
+    InflationParams,
+    footprint_radii,
+)
 from nav_sim.lidar import Lidar, LidarParams, front_distance
 from nav_sim.planners.protocol import LocalPlanner, PlannerInput
 from nav_sim.robot import RobotParams, RobotState, step_robot, transform_footprint
@@ -46,7 +51,8 @@ class SimConfig:
         known_map: the robot knows the static map (static layers in both costmaps). When
             false (the BARN Challenge's setting) both costmaps start empty and learn obstacles
             from the LiDAR only; the global costmap keeps every return nearer than the
-            obstacle range, and replanning (``replan_period``) uses what was seen.
+            obstacle range, and at each ``replan_period`` the path is replanned on what was
+            seen if the rest of the current path crosses a newly seen obstacle.
     """
 
     physics_rate: float = 50.0
@@ -406,11 +412,22 @@ class Simulation:
         s = self.state
         if not self.episode.config.known_map:
             self.global_costs = self._global_costs()
+            if not self._plan_blocked():
+                return
         try:
             self.plan = self.make_plan((s.x, s.y, s.yaw))
         except ScenarioError:
             return  # keep the old plan when the robot stands where no plan starts
         planner.set_plan(self.plan)
+
+    def _plan_blocked(self) -> bool:
+        """True if the rest of the plan crosses a lethal or inscribed cell of the global costmap."""
+        s = self.state
+        plan = self.plan
+        k = int(np.argmin(np.hypot(plan[:, 0] - s.x, plan[:, 1] - s.y)))
+        mx, my, inside = self.world.world_to_map(plan[k:, 0], plan[k:, 1])
+        costs = self.global_costs[my[inside], mx[inside]]
+        return bool(np.any((costs >= INSCRIBED_INFLATED_OBSTACLE) & (costs != NO_INFORMATION)))
 
     def _planner_cycle(self, planner: LocalPlanner, name: str) -> bool:
         costmap = self.update_costmap()

@@ -158,5 +158,8 @@ def test_unknown_map_plans_straight_then_learns_obstacles():
 
     near_truth = ndimage.binary_dilation(ep.world.occupied, structure=np.ones((3, 3), bool))
     assert seen.sum() > 100 and np.all(near_truth[seen])
+    # The straight line ran into what was seen: the path was replanned around it.
+    assert np.abs(sim.plan[:, 0] - barn.START[0]).max() > 0.5
+    assert sim.plan[0, 1] > barn.START[1] + 1.0
     known = Simulation(barn.barn_episode(0, known_map=True))
     assert known.known_occupied.sum() == ep.world.occupied.sum()
