@@ -102,6 +102,12 @@ def test_bridge_publishes_and_the_robot_follows_cmd_vel(ros_env):
             pytest.fail("bridge exited: " + ros_env["bridge"].stdout.read().decode(errors="replace"))
         time.sleep(0.1)
     assert got["odom"], "no /odom from the bridge"
+    bad = Twist()
+    bad.linear.x = float("nan")  # malformed command: ignored, the node keeps running
+    for _ in range(3):
+        cmd.publish(bad)
+        time.sleep(0.1)
+    assert ros_env["bridge"].poll() is None
     x0 = got["odom"][-1].pose.pose.position.x
     twist = Twist()
     twist.linear.x = 0.4
@@ -113,6 +119,7 @@ def test_bridge_publishes_and_the_robot_follows_cmd_vel(ros_env):
     for sub in subs:
         sub.unregister()
 
+    assert ros_env["bridge"].poll() is None
     assert x1 - x0 > 0.5, f"robot moved only {x1 - x0:.3f} m"
     assert got["odom"][-1].twist.twist.linear.x == pytest.approx(0.4, abs=0.01)
     scan = got["scan"][-1]
