@@ -20,7 +20,12 @@ from nav_sim.collision import CollisionChecker
 from nav_sim.costmap import CostmapParams, CostmapSnapshot, LocalCostmap, global_costmap
 from nav_sim.global_planner import DijkstraParams, PlanningError, plan_path
 from nav_sim.grid import GridMap
-from nav_sim.inflation import InflationParams, footprint_radii
+from nav_sim.inflation import (
+    INSCRIBED_INFLATED_OBSTACLE,
+    NO_INFORMATION,
+    InflationParams,
+    footprint_radii,
+)
 from nav_sim.lidar import Lidar, LidarParams, front_distance
 from nav_sim.planners.protocol import LocalPlanner, PlannerInput
 from nav_sim.robot import RobotParams, RobotState, step_robot, transform_footprint
@@ -43,6 +48,11 @@ class SimConfig:
             (the paper's setting).
         clearance_cap: clearances above this (m) are reported as this value.
         global_inflation_radius: inflation radius (m) of the global costmap.
+        known_map: the robot knows the static map (static layers in both costmaps). When
+            false (the BARN Challenge's setting) both costmaps start empty and learn obstacles
+            from the LiDAR only; the global costmap keeps every return nearer than the
+            obstacle range, and at each ``replan_period`` the path is replanned on what was
+            seen if the rest of the current path crosses a newly seen obstacle.
     """
 
     physics_rate: float = 50.0
@@ -52,8 +62,11 @@ class SimConfig:
     replan_period: float | None = None
     clearance_cap: float = 2.0
     global_inflation_radius: float = 0.55
+    known_map: bool = True
 
     def __post_init__(self) -> None:
+
+        """Check the fields; raise ValueError naming a bad one."""
         if not (math.isfinite(self.physics_rate) and self.physics_rate >= 50.0):
             raise ValueError(f"SimConfig.physics_rate must be >= 50 Hz, got {self.physics_rate!r}")
         for name in ("planner_rate", "time_limit", "goal_radius", "clearance_cap"):
@@ -164,6 +177,9 @@ class Simulation:
     Args:
         episode: the world, agents, start, goal and parameters.
 
+    Attributes:
+        record: keep the per-step trace (set it false for endless runs such as the ROS bridge).
+
     Raises:
         ScenarioError: the start or goal lies in an obstacle, or no global path exists.
     """
@@ -180,7 +196,8 @@ class Simulation:
         self.world = episode.world
         self.robot = episode.robot
         self.rng = np.random.default_rng(episode.seed)
-        self.local_costmap = LocalCostmap(episode.costmap, episode.robot.footprint, episode.world)
+        known = cfg.known_map
+        self.local_costmap = LocalCostmap(episode.costmap, episode.robot.footprint, episode.world if known else None)
         self.footprint = self.local_costmap.footprint
         _, circumscribed = footprint_radii(episode.robot.footprint)
         self.checker = CollisionChecker(episode.world, circumscribed)
@@ -188,7 +205,10 @@ class Simulation:
         inflation = InflationParams(
             self.local_costmap.inscribed_radius, cfg.global_inflation_radius, episode.costmap.cost_scaling_factor
         )
-        self.global_costs = global_costmap(episode.world, inflation)
+        self.global_inflation = inflation
+        # Obstacle cells of the map the robot knows: the true map, or what the LiDAR has shown.
+        self.known_occupied = episode.world.occupied if known else np.zeros_like(episode.world.occupied)
+        self.global_costs = self._global_costs()
         self._check_pose("start", episode.start)
         self._check_pose("goal", episode.goal)
         self.plan = self.make_plan(episode.start)
@@ -202,6 +222,7 @@ class Simulation:
         self.message = ""
         self.collision: dict[str, Any] | None = None
         self.min_clearance = cfg.clearance_cap
+        self.record = True
         self._agent_cache: tuple[int, tuple[np.ndarray, np.ndarray]] = (-1, (np.zeros((0, 2)), np.zeros(0)))
         self._states: list[tuple[float, ...]] = [(0.0, *episode.start, 0.0, 0.0)]
         self._cycles: list[tuple[float, ...]] = []
@@ -226,6 +247,11 @@ class Simulation:
                 f"scenario {self.episode.name}: {name} ({pose[0]:.3f}, {pose[1]:.3f}) lies in an obstacle "
                 f"(the footprint touches the cell at {contact.point[0]:.3f}, {contact.point[1]:.3f})"
             )
+
+    def _global_costs(self) -> np.ndarray:
+        w = self.world
+        known = GridMap.from_occupied(self.known_occupied, w.resolution, w.origin_x, w.origin_y)
+        return global_costmap(known, self.global_inflation)
 
     def make_plan(self, start: tuple[float, float, float]) -> np.ndarray:
         """Global plan from ``start`` to the goal on the global costmap."""
@@ -269,12 +295,25 @@ class Simulation:
         centres, radii = self.agent_discs()
         self.scan = self.lidar.measure(s.x, s.y, s.yaw, centres, radii, self.rng)
         self.scan_pose = (s.x, s.y, s.yaw)
-        t = self.time
-        self._front.append((t, front_distance(self.scan, self.lidar.angles)))
-        present = [i for i, a in enumerate(self.episode.agents) if a.is_present(t)]
-        for i, c in zip(present, centres, strict=True):
-            self._agents.append((t, float(i), float(c[0]), float(c[1])))
+        if not self.episode.config.known_map:
+            self._learn_obstacles()
+        if self.record:
+            t = self.time
+            self._front.append((t, front_distance(self.scan, self.lidar.angles)))
+            present = [i for i, a in enumerate(self.episode.agents) if a.is_present(t)]
+            for i, c in zip(present, centres, strict=True):
+                self._agents.append((t, float(i), float(c[0]), float(c[1])))
         return self.scan
+
+    def _learn_obstacles(self) -> None:
+        """Mark the latest returns nearer than the obstacle range in the known map."""
+        pts = self.scan_points()
+        if len(pts) == 0:
+            return
+        ox, oy = self.sensor_origin(self.scan_pose)
+        near = np.hypot(pts[:, 0] - ox, pts[:, 1] - oy) < self.episode.costmap.obstacle_range
+        mx, my, inside = self.world.world_to_map(pts[near, 0], pts[near, 1])
+        self.known_occupied[my[inside], mx[inside]] = True
 
     def scan_points(self) -> np.ndarray:
         """Valid returns of the latest scan as (P, 2) points in the odom frame."""
@@ -313,7 +352,8 @@ class Simulation:
         self.state = step_robot(self.state, cmd_v, cmd_w, self.dt, self.robot)
         self.step_index += 1
         s = self.state
-        self._states.append((self.time, s.x, s.y, s.yaw, s.v, s.w))
+        if self.record:
+            self._states.append((self.time, s.x, s.y, s.yaw, s.v, s.w))
         self._update_clearance()
         if self.done:
             return
@@ -370,11 +410,24 @@ class Simulation:
 
     def _replan(self, planner: LocalPlanner) -> None:
         s = self.state
+        if not self.episode.config.known_map:
+            self.global_costs = self._global_costs()
+            if not self._plan_blocked():
+                return
         try:
             self.plan = self.make_plan((s.x, s.y, s.yaw))
         except ScenarioError:
             return  # keep the old plan when the robot stands where no plan starts
         planner.set_plan(self.plan)
+
+    def _plan_blocked(self) -> bool:
+        """True if the rest of the plan crosses a lethal or inscribed cell of the global costmap."""
+        s = self.state
+        plan = self.plan
+        k = int(np.argmin(np.hypot(plan[:, 0] - s.x, plan[:, 1] - s.y)))
+        mx, my, inside = self.world.world_to_map(plan[k:, 0], plan[k:, 1])
+        costs = self.global_costs[my[inside], mx[inside]]
+        return bool(np.any((costs >= INSCRIBED_INFLATED_OBSTACLE) & (costs != NO_INFORMATION)))
 
     def _planner_cycle(self, planner: LocalPlanner, name: str) -> bool:
         costmap = self.update_costmap()
