@@ -3,4 +3,10 @@
 from catkin_pkg.python_setup import generate_distutils_setup
 from setuptools import setup
 
-setup(**generate_distutils_setup(packages=["nav_sim", "sac_inference"], package_dir={"": "."}))
+setup(
+    **generate_distutils_setup(
+        packages=["nav_sim", "nav_sim.planners", "nav_sim.scenarios", "sac_inference"],
+        package_dir={"": "."},
+        package_data={"nav_sim.scenarios": ["*.yaml"]},
+    )
+)
