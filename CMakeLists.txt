@@ -72,12 +72,9 @@ set(DWA_CORE_PYTHON_OUTPUT_DIR "${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DE
 add_subdirectory(hybrid_local_planner/python)
 install(TARGETS dwa_core LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
 
-include_directories(
-  hybrid_local_planner/ros/include
-  ${HLP_NAV_INCLUDE_DIRS}
-  ${catkin_INCLUDE_DIRS}
-  ${Boost_INCLUDE_DIRS}
-)
+include_directories(hybrid_local_planner/ros/include)
+# The real costmap_2d headers do not build cleanly under -Wextra: take them as system headers.
+include_directories(SYSTEM ${HLP_NAV_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
 # ---------------------------------------------------------------------------------------------
 # Compatibility subset of nav_core / costmap_2d
@@ -117,15 +114,22 @@ add_library(hybrid_local_planner
 target_link_libraries(hybrid_local_planner hybrid_local_planner_core ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
 add_dependencies(hybrid_local_planner ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 
+# ProbePlanner: a diagnostic plugin whose command reports what it was given (plan size, cost
+# under the robot, footprint size, yaw); the harness rostests use it, and it helps check the
+# wiring of move_base or the harness on a robot.
+add_library(hybrid_local_planner_test_plugins test/ros/probe_planner.cpp)
+target_link_libraries(hybrid_local_planner_test_plugins ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
+
 add_executable(local_planner_harness hybrid_local_planner/ros/src/local_planner_harness_node.cpp)
 target_link_libraries(local_planner_harness hybrid_local_planner_ros ${catkin_LIBRARIES})
 
-install(TARGETS hybrid_local_planner hybrid_local_planner_ros local_planner_harness
+install(TARGETS hybrid_local_planner hybrid_local_planner_ros hybrid_local_planner_test_plugins local_planner_harness
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
 install(FILES hybrid_local_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES test/ros/test_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/ros)
 catkin_install_python(PROGRAMS scripts/check_dwa_reference scripts/nav_sim scripts/nav_sim_bridge
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -150,15 +154,16 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_plugin_discovery hybrid_local_planner_ros ${catkin_LIBRARIES})
 
-  # A probe plugin that answers with what it sees, for the harness rostests.
-  add_library(hybrid_local_planner_test_plugins test/ros/probe_planner.cpp)
-  target_link_libraries(hybrid_local_planner_test_plugins ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
   add_dependencies(tests hybrid_local_planner_test_plugins local_planner_harness hybrid_local_planner dwa_core)
 
-  add_rostest(test/ros/harness.test)
-  add_rostest(test/ros/harness_bad_input.test)
   add_rostest(test/ros/harness_unknown_plugin.test)
-  add_rostest(test/ros/dwa_drives_to_goal.test)
-  add_rostest(test/ros/dwa_bad_input.test)
   add_rostest(test/ros/nav_sim_bridge.test)
+  if(HLP_USE_COMPAT)
+    # These feed the local costmap raw-cost grids on a topic, which only the bundled
+    # Costmap2DROS reads; the real one builds its grid from layer plugins.
+    add_rostest(test/ros/harness.test)
+    add_rostest(test/ros/harness_bad_input.test)
+    add_rostest(test/ros/dwa_drives_to_goal.test)
+    add_rostest(test/ros/dwa_bad_input.test)
+  endif()
 endif()

@@ -95,7 +95,7 @@ export PATH="$VENV/bin:$PATH"
 (
   cd "$WS"
   catkin_make --source src --build build -j"$JOBS" \
-    -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE="$VENV/bin/python" \
+    -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE="$VENV/bin/python" -DPython3_EXECUTABLE="$VENV/bin/python" \
     > "$WS/build.log" 2>&1 &&
   catkin_make --source src --build build -j"$JOBS" tests >> "$WS/build.log" 2>&1
 ) || { tail -n 60 "$WS/build.log" >&2; die "the catkin build failed (full log: $WS/build.log)" "fix the compiler error shown above"; }

@@ -67,8 +67,14 @@ class DwaBadInput(unittest.TestCase):
         return predicate()
 
     def test_1_out_of_range_parameters_are_clamped_with_a_warning(self) -> None:
-        self.assertTrue(self.wait_for(lambda: rospy.get_param("/harness/DWAPlannerROS/acc_lim_x", None) == 20.0))
-        self.assertEqual(rospy.get_param("/harness/DWAPlannerROS/vx_samples"), 1)
+        # dynamic_reconfigure writes the clamped values back one by one: wait for both.
+        self.assertTrue(
+            self.wait_for(
+                lambda: rospy.get_param("/harness/DWAPlannerROS/acc_lim_x", None) == 20.0
+                and rospy.get_param("/harness/DWAPlannerROS/vx_samples", None) == 1
+            ),
+            "clamped values not written back",
+        )
         report = rospy.wait_for_message("/harness/DWAPlannerROS/parameter_warnings", String, timeout=20.0).data
         lines = report.splitlines()
         self.assertEqual(len(lines), 3, report)

@@ -39,8 +39,13 @@ LocalPlannerHarness::LocalPlannerHarness(tf2_ros::Buffer& tf)
 
   cmd_vel_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   state_pub_ = private_nh_.advertise<std_msgs::String>("state", 1, true);
-  costmap_ros_.reset(new costmap_2d::Costmap2DROS("local_costmap", tf_));
-  loadPlanner(lookup_name);
+  // Check the plugin first: the real Costmap2DROS waits for tf in its constructor, and an
+  // unknown plugin must still be reported every cycle.
+  if (findPlanner(lookup_name))
+  {
+    costmap_ros_.reset(new costmap_2d::Costmap2DROS("local_costmap", tf_));
+    loadPlanner(lookup_name);
+  }
   plan_sub_ = nh_.subscribe(plan_topic, 1, &LocalPlannerHarness::planCallback, this);
 }
 
@@ -51,7 +56,7 @@ LocalPlannerHarness::~LocalPlannerHarness()
   loader_.reset();
 }
 
-void LocalPlannerHarness::loadPlanner(const std::string& lookup_name)
+bool LocalPlannerHarness::findPlanner(const std::string& lookup_name)
 {
   try
   {
@@ -62,16 +67,28 @@ void LocalPlannerHarness::loadPlanner(const std::string& lookup_name)
 #else
     loader_.reset(new pluginlib::ClassLoader<nav_core::BaseLocalPlanner>("nav_core", "nav_core::BaseLocalPlanner"));
 #endif
-    if (!loader_->isClassAvailable(lookup_name))
-    {
-      std::string known;
-      for (const auto& name : loader_->getDeclaredClasses())
-        known += (known.empty() ? "" : ", ") + name;
-      load_error_ = "unknown local planner plugin '" + lookup_name + "' (known: " + (known.empty() ? "none" : known) +
-                    "); set ~base_local_planner";
-      ROS_ERROR("%s", load_error_.c_str());
-      return;
-    }
+  }
+  catch (const pluginlib::PluginlibException& ex)
+  {
+    load_error_ = std::string("cannot list local planner plugins: ") + ex.what();
+    ROS_ERROR("%s", load_error_.c_str());
+    return false;
+  }
+  if (loader_->isClassAvailable(lookup_name))
+    return true;
+  std::string known;
+  for (const auto& name : loader_->getDeclaredClasses())
+    known += (known.empty() ? "" : ", ") + name;
+  load_error_ = "unknown local planner plugin '" + lookup_name + "' (known: " + (known.empty() ? "none" : known) +
+                "); set ~base_local_planner";
+  ROS_ERROR("%s", load_error_.c_str());
+  return false;
+}
+
+void LocalPlannerHarness::loadPlanner(const std::string& lookup_name)
+{
+  try
+  {
     planner_ = loader_->createInstance(lookup_name);
     planner_name_ = loader_->getName(lookup_name);
     planner_->initialize(planner_name_, &tf_, costmap_ros_.get());

@@ -59,6 +59,9 @@ public:
   }
 
 private:
+  /** Make the class loader and check that lookup_name is a known plugin (else sets load_error_). */
+  bool findPlanner(const std::string& lookup_name);
+  /** Create and initialise the plugin; needs the costmap. */
   void loadPlanner(const std::string& lookup_name);
   void planCallback(const nav_msgs::Path::ConstPtr& path);
   /** Validate and hand over a pending plan; returns "" or the reason it cannot be used yet. */
