@@ -30,11 +30,40 @@ def load_dwa_core() -> Any:
         ) from exc
 
 
+JACKAL_DIFF_DRIVE_PARAMS: dict[str, Any] = {
+    "max_vel_trans": 0.5,
+    "min_vel_trans": 0.1,
+    "max_vel_x": 0.5,
+    "min_vel_x": 0.0,
+    "max_vel_y": 0.0,
+    "min_vel_y": 0.0,
+    "max_vel_theta": 1.57,
+    "min_vel_theta": 0.3,
+    "acc_lim_x": 2.5,
+    "acc_lim_y": 0.0,
+    "acc_lim_theta": 3.2,
+    "xy_goal_tolerance": 0.15,
+    "yaw_goal_tolerance": 0.2,
+    "sim_time": 1.7,
+    "vx_samples": 6,
+    "vy_samples": 1,
+    "vth_samples": 20,
+    "path_distance_bias": 0.6,
+    "goal_distance_bias": 0.8,
+    "occdist_scale": 0.01,
+    "forward_point_distance": 0.325,
+}
+"""DWA parameters for the simulated Jackal-like differential drive: the values of the package's
+``config/dwa_jackal.yaml`` (a test keeps the two equal). The cfg defaults sample sideways
+velocities, which a differential drive cannot follow."""
+
+
 class DwaCorePlanner:
     """The project's DWA (DWAPlannerROS semantics) driven from the simulator.
 
     Args:
-        params: DWAPlanner.cfg parameters (missing keys take the cfg defaults).
+        params: DWAPlanner.cfg parameters; they override :data:`JACKAL_DIFF_DRIVE_PARAMS`, and
+            keys in neither take the cfg defaults.
         sim_period: control period (s), 1 / controller_frequency.
     """
 
@@ -42,7 +71,7 @@ class DwaCorePlanner:
 
     def __init__(self, params: dict[str, Any] | None = None, sim_period: float = 0.2) -> None:
         module = load_dwa_core()
-        self._planner = module.DWAPlanner(dict(params or {}), sim_period=sim_period)
+        self._planner = module.DWAPlanner({**JACKAL_DIFF_DRIVE_PARAMS, **(params or {})}, sim_period=sim_period)
         self.warnings: list[str] = list(getattr(self._planner, "warnings", []))
 
     def reset(self, plan: np.ndarray, footprint: np.ndarray) -> None:
