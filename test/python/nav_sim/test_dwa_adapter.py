@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from nav_sim.batch import BatchRunner, Job
+from nav_sim.planners.dwa_adapter import JACKAL_DIFF_DRIVE_PARAMS
 
 
 class FakeResult:
@@ -56,7 +57,7 @@ def test_adapter_passes_costmap_plan_footprint_and_maps_the_command(fake_dwa_cor
     job = Job("C4", "dwa", 0, {"max_vel_x": 0.5, "sim_period": 0.2}, {"time_limit": 2.0})
     result = BatchRunner().run(job)
     (planner,) = FakeDWAPlanner.instances
-    assert planner.params == {"max_vel_x": 0.5} and planner.sim_period == 0.2
+    assert planner.params == {**JACKAL_DIFF_DRIVE_PARAMS, "max_vel_x": 0.5} and planner.sim_period == 0.2
     kinds = [c[0] for c in planner.calls]
     assert kinds[:3] == ["footprint", "plan", "costmap"]
     assert planner.calls[2][1] == (120, 120) and planner.calls[2][2] == 0.05
