@@ -1,0 +1,200 @@
+"""Gymnasium training environment: the seed paper's "dummy environment" for SACPlanner.
+
+Each episode draws a synthetic obstacle map, a robot start and a waypoint (see scenario.py).
+The robot is a disc with unicycle kinematics and acceleration limits, commanded every
+``control_period`` seconds. The action is (v, w) normalised to [-1, 1]^2 and mapped linearly
+onto the configured velocity limits. The observation is the polar image of the inflated
+costmap plus the goal/velocity vector (observation.py); the reward is the seed's (reward.py).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from sac_inference.observation import VECTOR_LIMIT, VECTOR_SIZE, Costmap, PolarSpec, build_observation, goal_in_robot_frame
+from sac_inference.reward import RewardParams, gaussian_kernel, proximity_penalty, step_reward
+from sac_inference.scenario import Scenario, ScenarioGenerator, ScenarioParams
+
+
+@dataclass(frozen=True)
+class RobotLimits:
+    """Velocity and acceleration limits of the robot.
+
+    Attributes:
+        min_linear: smallest linear velocity (m/s); negative means reversing is allowed.
+        max_linear: largest linear velocity (m/s).
+        max_angular: largest absolute angular velocity (rad/s).
+        linear_acceleration: largest |dv/dt| (m/s^2).
+        angular_acceleration: largest |dw/dt| (rad/s^2).
+    """
+
+    min_linear: float = -0.2
+    max_linear: float = 0.55
+    max_angular: float = 1.0
+    linear_acceleration: float = 2.5
+    angular_acceleration: float = 3.2
+
+    def action_scale(self) -> np.ndarray:
+        """Per-component scale that maps a [-1, 1] action onto (v, w)."""
+        return np.array([(self.max_linear - self.min_linear) / 2.0, self.max_angular], dtype=np.float32)
+
+    def action_bias(self) -> np.ndarray:
+        """Per-component offset that maps a [-1, 1] action onto (v, w)."""
+        return np.array([(self.max_linear + self.min_linear) / 2.0, 0.0], dtype=np.float32)
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Configuration of the training environment.
+
+    Attributes:
+        control_period: time (s) between commands.
+        integration_substeps: collision checks per control period.
+        max_steps: episode step limit (the episode is truncated after it).
+        goal_tolerance: the waypoint counts as reached within this distance (m).
+        lost_distance: the episode ends as a failure when the robot is farther than this (m) from the goal.
+        initial_velocity_probability: chance that an episode starts with a random nonzero velocity.
+        limits: robot velocity and acceleration limits.
+        polar: observation geometry.
+        reward: reward constants.
+        scenario: scenario drawing parameters.
+    """
+
+    control_period: float = 0.2
+    integration_substeps: int = 4
+    max_steps: int = 150
+    goal_tolerance: float = 0.2
+    lost_distance: float = 6.0
+    initial_velocity_probability: float = 0.5
+    limits: RobotLimits = field(default_factory=RobotLimits)
+    polar: PolarSpec = field(default_factory=PolarSpec)
+    reward: RewardParams = field(default_factory=RewardParams)
+    scenario: ScenarioParams = field(default_factory=ScenarioParams)
+
+
+class SacPlannerEnv(gym.Env):
+    """The dummy environment; ``info["is_success"]`` tells whether the waypoint was reached."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, config: EnvConfig | None = None, difficulty: float = 1.0) -> None:
+        """Args:
+        config: environment configuration (defaults if None).
+        difficulty: in [0, 1], obstacle density of the drawn scenarios (1 = evaluation level).
+        """
+        super().__init__()
+        self.config = config or EnvConfig()
+        self.difficulty = difficulty
+        self._generator = ScenarioGenerator(self.config.scenario)
+        self._kernel = gaussian_kernel(self.config.reward, self.config.scenario.resolution)
+        self._scale = self.config.limits.action_scale()
+        self._bias = self.config.limits.action_bias()
+        spec = self.config.polar
+        self.observation_space = spaces.Dict(
+            {
+                "image": spaces.Box(0.0, 1.0, spec.image_shape, dtype=np.float32),
+                "vector": spaces.Box(-VECTOR_LIMIT, VECTOR_LIMIT, (VECTOR_SIZE,), dtype=np.float32),
+            }
+        )
+        self.action_space = spaces.Box(-1.0, 1.0, (2,), dtype=np.float32)
+        self.scenario: Scenario | None = None
+        self._costmap: Costmap | None = None
+        self._occupancy: np.ndarray | None = None
+        self.pose = np.zeros(3)
+        self.velocity = np.zeros(2)
+        self.steps = 0
+
+    def set_difficulty(self, difficulty: float) -> None:
+        """Set the obstacle density used from the next reset on."""
+        if not 0.0 <= difficulty <= 1.0:
+            raise ValueError(f"difficulty must be in [0, 1], got {difficulty!r}")
+        self.difficulty = difficulty
+
+    def command_from_action(self, action: np.ndarray) -> np.ndarray:
+        """(v, w) in m/s and rad/s for a normalised action (clipped to [-1, 1])."""
+        return np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0) * self._scale + self._bias
+
+    def _observation(self) -> dict[str, np.ndarray]:
+        obs = build_observation(self._costmap, tuple(self.pose), self.scenario.goal, tuple(self.velocity), self.config.polar)
+        return {"image": obs.image, "vector": obs.vector}
+
+    def _goal_polar(self) -> tuple[float, float]:
+        return goal_in_robot_frame(self.pose[0], self.pose[1], self.pose[2], *self.scenario.goal)
+
+    def _clearance_at(self, x: float, y: float) -> float:
+        res = self.scenario.resolution
+        mx, my = int(math.floor(x / res)), int(math.floor(y / res))
+        height, width = self.scenario.clearance.shape
+        if 0 <= mx < width and 0 <= my < height:
+            return float(self.scenario.clearance[my, mx])
+        return math.inf
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+        """Draw a new scenario; ``seed`` reseeds the generator, so equal seeds give equal episodes."""
+        super().reset(seed=seed)
+        self.scenario = self._generator.generate(self.np_random, self.difficulty)
+        self._costmap = Costmap(self.scenario.costs, self.scenario.resolution, 0.0, 0.0)
+        self._occupancy = self.scenario.lethal.astype(np.float32)
+        self.pose = np.array(self.scenario.start, dtype=np.float64)
+        self.velocity = np.zeros(2)
+        if self.np_random.random() < self.config.initial_velocity_probability:
+            self.velocity = np.array([self.np_random.uniform(0.0, 0.7 * self.config.limits.max_linear), self.np_random.uniform(-0.3, 0.3)])
+        self.steps = 0
+        distance, bearing = self._goal_polar()
+        return self._observation(), {"distance": distance, "bearing": bearing}
+
+    def _apply_limits(self, command: np.ndarray) -> np.ndarray:
+        lim = self.config.limits
+        dt = self.config.control_period
+        dv = np.clip(command[0] - self.velocity[0], -lim.linear_acceleration * dt, lim.linear_acceleration * dt)
+        dw = np.clip(command[1] - self.velocity[1], -lim.angular_acceleration * dt, lim.angular_acceleration * dt)
+        v = float(np.clip(self.velocity[0] + dv, lim.min_linear, lim.max_linear))
+        w = float(np.clip(self.velocity[1] + dw, -lim.max_angular, lim.max_angular))
+        return np.array([v, w])
+
+    def _integrate(self) -> bool:
+        """Advance the pose over one control period; True if the robot disc touched an obstacle."""
+        sub_dt = self.config.control_period / self.config.integration_substeps
+        v, w = self.velocity
+        radius = self.config.scenario.robot_radius
+        x, y, yaw = self.pose
+        for _ in range(self.config.integration_substeps):
+            if abs(w) > 1e-9:
+                x += v / w * (math.sin(yaw + w * sub_dt) - math.sin(yaw))
+                y -= v / w * (math.cos(yaw + w * sub_dt) - math.cos(yaw))
+            else:
+                x += v * sub_dt * math.cos(yaw)
+                y += v * sub_dt * math.sin(yaw)
+            yaw = math.atan2(math.sin(yaw + w * sub_dt), math.cos(yaw + w * sub_dt))
+            if self._clearance_at(x, y) < radius:
+                self.pose = np.array([x, y, yaw])
+                return True
+        self.pose = np.array([x, y, yaw])
+        return False
+
+    def step(self, action: np.ndarray) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
+        """Apply one normalised (v, w) action for one control period."""
+        if self.scenario is None:
+            raise RuntimeError("step() called before reset()")
+        action = np.asarray(action, dtype=np.float32)
+        if action.shape != (2,) or not np.all(np.isfinite(action)):
+            raise ValueError(f"action must be 2 finite values, got {action!r}")
+        d_old, bearing_old = self._goal_polar()
+        self.velocity = self._apply_limits(self.command_from_action(action))
+        collided = self._integrate()
+        self.steps += 1
+        d_new, bearing_new = self._goal_polar()
+        reached = not collided and d_new <= self.config.goal_tolerance
+        lost = not collided and d_new > self.config.lost_distance
+        proximity = proximity_penalty(self._occupancy, self.scenario.resolution, self.pose[0], self.pose[1], self._kernel)
+        reward = step_reward(d_old, d_new, bearing_old, bearing_new, collided or lost, reached, proximity, self.config.reward)
+        terminated = collided or reached or lost
+        truncated = not terminated and self.steps >= self.config.max_steps
+        info = {"is_success": reached, "collision": collided, "lost": lost, "distance": d_new, "bearing": bearing_new, "proximity": proximity}
+        return self._observation(), float(reward), terminated, truncated, info

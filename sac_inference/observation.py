@@ -1,0 +1,246 @@
+"""Polar observation of the local costmap: the single implementation used in training and serving.
+
+The observation has two parts (see docs/observation.md for the exact specification):
+
+* ``image``: float32 array of shape (2, num_angle_bins, num_range_bins). Rows are angles around
+  the robot (row ``num_angle_bins // 2`` is the robot heading, angles grow counter-clockwise
+  with the row index), columns are distances from the robot. Channel 0 holds costmap costs
+  scaled to [0, 1], channel 1 holds the goal waypoint as a single cell set to 1.
+* ``vector``: float32 array of shape (5,): goal distance, sine and cosine of the goal bearing,
+  and the current linear and angular velocity, each scaled as documented.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from nav_sim.inflation import LETHAL_OBSTACLE, NO_INFORMATION
+
+OBSERVATION_VERSION = "polar-v1"
+"""Identifier of this observation layout; a model trained on it carries the same string."""
+
+VECTOR_SIZE = 5
+"""Length of the observation's vector part."""
+
+VECTOR_LIMIT = 3.0
+"""Every vector component is clipped to [-VECTOR_LIMIT, VECTOR_LIMIT]."""
+
+
+@dataclass(frozen=True)
+class PolarSpec:
+    """Geometry and scaling of the polar observation.
+
+    Attributes:
+        num_range_bins: number of distance bins (image columns).
+        num_angle_bins: number of angle bins (image rows), covering the full circle.
+        max_range: distance (m) covered by the range bins; bin j spans [j, j + 1) * max_range / num_range_bins.
+        range_subsamples: sample points per bin along the range axis.
+        angle_subsamples: sample points per bin along the angle axis.
+        unknown_cost: cost value substituted for NO_INFORMATION (255) cells and for points outside the costmap.
+        goal_distance_clip: distance (m) at which the vector's goal distance saturates.
+        linear_speed_scale: linear velocity (m/s) that maps to 1 in the vector.
+        angular_speed_scale: angular velocity (rad/s) that maps to 1 in the vector.
+    """
+
+    num_range_bins: int = 30
+    num_angle_bins: int = 48
+    max_range: float = 3.0
+    range_subsamples: int = 2
+    angle_subsamples: int = 4
+    unknown_cost: int = 0
+    goal_distance_clip: float = 6.0
+    linear_speed_scale: float = 0.55
+    angular_speed_scale: float = 1.0
+
+    def __post_init__(self) -> None:
+        for name in ("num_range_bins", "num_angle_bins", "range_subsamples", "angle_subsamples"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or value < 1:
+                raise ValueError(f"PolarSpec.{name} must be a positive integer, got {value!r}")
+        for name in ("max_range", "goal_distance_clip", "linear_speed_scale", "angular_speed_scale"):
+            value = getattr(self, name)
+            if not math.isfinite(value) or value <= 0:
+                raise ValueError(f"PolarSpec.{name} must be finite and > 0, got {value!r}")
+        if not 0 <= self.unknown_cost <= LETHAL_OBSTACLE:
+            raise ValueError(f"PolarSpec.unknown_cost must be in [0, 254], got {self.unknown_cost!r}")
+
+    @property
+    def range_bin_size(self) -> float:
+        """Width (m) of one range bin."""
+        return self.max_range / self.num_range_bins
+
+    @property
+    def angle_bin_size(self) -> float:
+        """Width (rad) of one angle bin."""
+        return 2.0 * math.pi / self.num_angle_bins
+
+    @property
+    def heading_row(self) -> int:
+        """Image row whose angle bin is centred on the robot heading."""
+        return self.num_angle_bins // 2
+
+    @property
+    def image_shape(self) -> tuple[int, int, int]:
+        """(channels, rows, columns) of the image part."""
+        return (2, self.num_angle_bins, self.num_range_bins)
+
+    def to_dict(self) -> dict:
+        """Plain dictionary of the fields, for model cards."""
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class Costmap:
+    """A costmap_2d-style grid.
+
+    Attributes:
+        costs: uint8 array indexed [my, mx] (row-major, as costmap_2d stores its char map).
+        resolution: cell size (m).
+        origin_x: x (m) of the lower-left corner of cell (0, 0) in the costmap frame.
+        origin_y: y (m) of the lower-left corner of cell (0, 0) in the costmap frame.
+    """
+
+    costs: np.ndarray
+    resolution: float
+    origin_x: float
+    origin_y: float
+
+    def __post_init__(self) -> None:
+        costs = self.costs
+        if not isinstance(costs, np.ndarray) or costs.ndim != 2 or costs.dtype != np.uint8:
+            raise ValueError(
+                f"costmap costs must be a 2-D uint8 array, got {type(costs).__name__} "
+                f"shape {getattr(costs, 'shape', None)} dtype {getattr(costs, 'dtype', None)}"
+            )
+        if costs.size == 0:
+            raise ValueError("costmap is empty (width or height is 0)")
+        if not math.isfinite(self.resolution) or self.resolution <= 0:
+            raise ValueError(f"costmap resolution must be finite and > 0, got {self.resolution!r}")
+        if not (math.isfinite(self.origin_x) and math.isfinite(self.origin_y)):
+            raise ValueError(f"costmap origin must be finite, got ({self.origin_x!r}, {self.origin_y!r})")
+
+    def contains(self, x: float, y: float) -> bool:
+        """Whether the point (x, y) in the costmap frame lies on the grid."""
+        mx = math.floor((x - self.origin_x) / self.resolution)
+        my = math.floor((y - self.origin_y) / self.resolution)
+        return 0 <= mx < self.costs.shape[1] and 0 <= my < self.costs.shape[0]
+
+
+@dataclass(frozen=True)
+class Observation:
+    """One polar observation.
+
+    Attributes:
+        image: float32 (2, num_angle_bins, num_range_bins) polar image.
+        vector: float32 (5,) goal and velocity features.
+    """
+
+    image: np.ndarray
+    vector: np.ndarray
+
+
+def _require_finite(name: str, *values: float) -> None:
+    for value in values:
+        if not math.isfinite(value):
+            raise ValueError(f"{name} must be finite, got {values!r}")
+
+
+@lru_cache(maxsize=16)
+def _sample_offsets(spec: PolarSpec) -> tuple[np.ndarray, np.ndarray]:
+    """Robot-frame ranges and angles of the sample points, each (A, R, S) with S sub-samples per bin."""
+    dr = spec.range_bin_size
+    da = spec.angle_bin_size
+    sub_r = (np.arange(spec.range_subsamples) + 0.5) / spec.range_subsamples
+    sub_a = (np.arange(spec.angle_subsamples) + 0.5) / spec.angle_subsamples - 0.5
+    ranges = (np.arange(spec.num_range_bins)[:, None] + sub_r[None, :]) * dr  # (R, sr)
+    centres = (np.arange(spec.num_angle_bins) - spec.heading_row) * da  # (A,)
+    angles = centres[:, None] + sub_a[None, :] * da  # (A, sa)
+    rr = np.broadcast_to(ranges[None, :, :, None], (spec.num_angle_bins, spec.num_range_bins, spec.range_subsamples, spec.angle_subsamples))
+    aa = np.broadcast_to(angles[:, None, None, :], rr.shape)
+    shape = (spec.num_angle_bins, spec.num_range_bins, spec.range_subsamples * spec.angle_subsamples)
+    return np.ascontiguousarray(rr).reshape(shape), np.ascontiguousarray(aa).reshape(shape)
+
+
+def polar_cost_image(costmap: Costmap, robot_x: float, robot_y: float, robot_yaw: float, spec: PolarSpec) -> np.ndarray:
+    """Channel 0 of the image: the largest cost found at each bin's sample points, divided by 254.
+
+    Sample points outside the grid and NO_INFORMATION cells count as ``spec.unknown_cost``.
+    Returns a float32 (num_angle_bins, num_range_bins) array in [0, 1].
+    """
+    _require_finite("robot pose", robot_x, robot_y, robot_yaw)
+    ranges, angles = _sample_offsets(spec)
+    world_angle = angles + robot_yaw
+    x = robot_x + ranges * np.cos(world_angle)
+    y = robot_y + ranges * np.sin(world_angle)
+    mx = np.floor((x - costmap.origin_x) / costmap.resolution).astype(np.int64)
+    my = np.floor((y - costmap.origin_y) / costmap.resolution).astype(np.int64)
+    height, width = costmap.costs.shape
+    inside = (mx >= 0) & (mx < width) & (my >= 0) & (my < height)
+    values = np.full(mx.shape, spec.unknown_cost, dtype=np.uint8)
+    values[inside] = costmap.costs[my[inside], mx[inside]]
+    values[values == NO_INFORMATION] = spec.unknown_cost
+    return values.max(axis=2).astype(np.float32) / np.float32(LETHAL_OBSTACLE)
+
+
+def goal_in_robot_frame(robot_x: float, robot_y: float, robot_yaw: float, goal_x: float, goal_y: float) -> tuple[float, float]:
+    """(distance m, bearing rad in (-pi, pi]) of the goal as seen from the robot; bearing > 0 is to the left."""
+    _require_finite("robot pose", robot_x, robot_y, robot_yaw)
+    _require_finite("goal", goal_x, goal_y)
+    dx = goal_x - robot_x
+    dy = goal_y - robot_y
+    distance = math.hypot(dx, dy)
+    bearing = math.atan2(dy, dx) - robot_yaw
+    bearing = math.atan2(math.sin(bearing), math.cos(bearing))
+    return distance, bearing
+
+
+def goal_bin(distance: float, bearing: float, spec: PolarSpec) -> tuple[int, int]:
+    """(row, column) of the goal cell; goals beyond max_range go to the last column."""
+    row = (int(round(bearing / spec.angle_bin_size)) + spec.heading_row) % spec.num_angle_bins
+    column = min(int(distance / spec.range_bin_size), spec.num_range_bins - 1)
+    return row, column
+
+
+def build_observation(
+    costmap: Costmap,
+    robot_pose: tuple[float, float, float],
+    goal: tuple[float, float],
+    velocity: tuple[float, float],
+    spec: PolarSpec,
+) -> Observation:
+    """Build the full observation.
+
+    Args:
+        costmap: the local costmap (raw costmap_2d values).
+        robot_pose: (x m, y m, yaw rad) of the robot in the costmap frame.
+        goal: (x m, y m) of the goal waypoint in the costmap frame.
+        velocity: current (linear m/s, angular rad/s) velocity of the robot.
+        spec: the polar geometry and scaling.
+
+    Raises:
+        ValueError: when any pose, goal or velocity value is NaN or infinite.
+    """
+    robot_x, robot_y, robot_yaw = (float(v) for v in robot_pose)
+    goal_x, goal_y = (float(v) for v in goal)
+    linear, angular = (float(v) for v in velocity)
+    _require_finite("velocity", linear, angular)
+    distance, bearing = goal_in_robot_frame(robot_x, robot_y, robot_yaw, goal_x, goal_y)
+    image = np.zeros(spec.image_shape, dtype=np.float32)
+    image[0] = polar_cost_image(costmap, robot_x, robot_y, robot_yaw, spec)
+    row, column = goal_bin(distance, bearing, spec)
+    image[1, row, column] = 1.0
+    vector = np.array(
+        [
+            min(distance, spec.goal_distance_clip) / spec.max_range,
+            math.sin(bearing),
+            math.cos(bearing),
+            linear / spec.linear_speed_scale,
+            angular / spec.angular_speed_scale,
+        ],
+        dtype=np.float32,
+    )
+    return Observation(image=image, vector=np.clip(vector, -VECTOR_LIMIT, VECTOR_LIMIT))

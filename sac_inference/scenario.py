@@ -1,0 +1,206 @@
+"""Synthetic obstacle maps for the training environment: boxes, discs, walls with doorways.
+
+A scenario is a square world grid with a robot start pose and a goal waypoint 1-3 m away.
+Every scenario is solvable: the start and goal keep a clearance from obstacles and lie in the
+same connected region of the space the robot disc can occupy.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+
+from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, InflationParams, inflate
+
+
+@dataclass(frozen=True)
+class ScenarioParams:
+    """How scenarios are drawn.
+
+    Attributes:
+        world_size: side (m) of the square world.
+        resolution: cell size (m).
+        robot_radius: radius (m) of the robot disc.
+        goal_distance_min: smallest start-goal distance (m).
+        goal_distance_max: largest start-goal distance (m).
+        scatter_obstacles_max: scattered boxes/discs at difficulty 1 (the count is drawn up to this).
+        scatter_radius: scattered obstacles are placed within this distance (m) of the start-goal midpoint.
+        blocker_probability: chance (at difficulty 1) of an obstacle placed on the start-goal line.
+        wall_probability: chance (at difficulty 1) of a wall with a doorway across the start-goal line.
+        doorway_width_min: narrowest doorway (m).
+        doorway_width_max: widest doorway (m).
+        start_clearance: free distance (m) kept around the start beyond the robot radius.
+        goal_clearance: free distance (m) kept around the goal beyond the robot radius.
+        inflation_radius: costmap inflation radius (m).
+        cost_scaling_factor: costmap inflation decay (1/m).
+    """
+
+    world_size: float = 12.8
+    resolution: float = 0.05
+    robot_radius: float = 0.22
+    goal_distance_min: float = 1.0
+    goal_distance_max: float = 3.0
+    scatter_obstacles_max: int = 10
+    scatter_radius: float = 3.5
+    blocker_probability: float = 0.7
+    wall_probability: float = 0.3
+    doorway_width_min: float = 0.8
+    doorway_width_max: float = 1.2
+    start_clearance: float = 0.2
+    goal_clearance: float = 0.1
+    inflation_radius: float = 0.55
+    cost_scaling_factor: float = 10.0
+
+
+@dataclass
+class Scenario:
+    """One drawn episode layout.
+
+    Attributes:
+        lethal: bool grid [my, mx], True where an obstacle is.
+        costs: uint8 costmap_2d costs (lethal cells inflated).
+        clearance: float grid, distance (m) from each cell centre to the nearest obstacle cell centre.
+        resolution: cell size (m); the grid origin is (0, 0).
+        start: (x, y, yaw) of the robot.
+        goal: (x, y) of the waypoint.
+    """
+
+    lethal: np.ndarray
+    costs: np.ndarray
+    clearance: np.ndarray
+    resolution: float
+    start: tuple[float, float, float]
+    goal: tuple[float, float]
+
+
+class ScenarioGenerator:
+    """Draws solvable scenarios from a numpy random generator."""
+
+    def __init__(self, params: ScenarioParams) -> None:
+        """Args: params: how scenarios are drawn."""
+        self.params = params
+        self.cells = int(round(params.world_size / params.resolution))
+        centres = (np.arange(self.cells) + 0.5) * params.resolution
+        self._x = centres[None, :]
+        self._y = centres[:, None]
+
+    def _window(self, cx: float, cy: float, half: float) -> tuple[slice, slice]:
+        res = self.params.resolution
+        lo_x = max(0, int((cx - half) / res))
+        hi_x = min(self.cells, int((cx + half) / res) + 2)
+        lo_y = max(0, int((cy - half) / res))
+        hi_y = min(self.cells, int((cy + half) / res) + 2)
+        return slice(lo_y, hi_y), slice(lo_x, hi_x)
+
+    def _draw_disc(self, grid: np.ndarray, cx: float, cy: float, radius: float) -> None:
+        ys, xs = self._window(cx, cy, radius)
+        grid[ys, xs] |= (self._x[:, xs] - cx) ** 2 + (self._y[ys, :] - cy) ** 2 <= radius**2
+
+    def _draw_box(self, grid: np.ndarray, cx: float, cy: float, half_w: float, half_h: float, angle: float) -> None:
+        ys, xs = self._window(cx, cy, math.hypot(half_w, half_h))
+        dx = self._x[:, xs] - cx
+        dy = self._y[ys, :] - cy
+        u = dx * math.cos(angle) + dy * math.sin(angle)
+        v = -dx * math.sin(angle) + dy * math.cos(angle)
+        grid[ys, xs] |= (np.abs(u) <= half_w) & (np.abs(v) <= half_h)
+
+    def _draw_wall(self, grid: np.ndarray, cx: float, cy: float, angle: float, length: float, thickness: float, gap_centre: float, gap_width: float) -> None:
+        """Wall centred at (cx, cy) along ``angle``; the doorway spans gap_centre +- gap_width / 2 along it."""
+        ys, xs = self._window(cx, cy, length / 2 + thickness)
+        dx = self._x[:, xs] - cx
+        dy = self._y[ys, :] - cy
+        u = dx * math.cos(angle) + dy * math.sin(angle)
+        v = -dx * math.sin(angle) + dy * math.cos(angle)
+        solid = (np.abs(u) <= length / 2) & (np.abs(v) <= thickness / 2) & (np.abs(u - gap_centre) > gap_width / 2)
+        grid[ys, xs] |= solid
+
+    def _scatter(self, rng: np.random.Generator, grid: np.ndarray, cx: float, cy: float) -> None:
+        if rng.random() < 0.5:
+            self._draw_disc(grid, cx, cy, rng.uniform(0.1, 0.4))
+        else:
+            self._draw_box(grid, cx, cy, rng.uniform(0.1, 0.5), rng.uniform(0.1, 0.5), rng.uniform(0, math.pi))
+
+    def _layout(self, rng: np.random.Generator, difficulty: float, start: tuple[float, float], goal: tuple[float, float]) -> np.ndarray:
+        p = self.params
+        grid = np.zeros((self.cells, self.cells), dtype=bool)
+        sx, sy = start
+        gx, gy = goal
+        length = math.hypot(gx - sx, gy - sy)
+        heading = math.atan2(gy - sy, gx - sx)
+        mid_x, mid_y = (sx + gx) / 2, (sy + gy) / 2
+        count = int(rng.integers(0, int(round(p.scatter_obstacles_max * difficulty)) + 1))
+        for _ in range(count):
+            r = p.scatter_radius * math.sqrt(rng.random())
+            a = rng.uniform(-math.pi, math.pi)
+            self._scatter(rng, grid, mid_x + r * math.cos(a), mid_y + r * math.sin(a))
+        if rng.random() < p.blocker_probability * difficulty:
+            along = rng.uniform(0.35, 0.65) * length
+            lateral = rng.uniform(-0.3, 0.3)
+            bx = sx + along * math.cos(heading) - lateral * math.sin(heading)
+            by = sy + along * math.sin(heading) + lateral * math.cos(heading)
+            self._scatter(rng, grid, bx, by)
+        if length >= 1.6 and rng.random() < p.wall_probability * difficulty:
+            along = rng.uniform(0.4, 0.6) * length
+            wx = sx + along * math.cos(heading)
+            wy = sy + along * math.sin(heading)
+            wall_angle = heading + math.pi / 2 + rng.uniform(-0.4, 0.4)
+            wall_length = rng.uniform(2.0, 5.0)
+            gap_width = rng.uniform(p.doorway_width_min, p.doorway_width_max)
+            gap_centre = rng.uniform(-0.25, 0.25) * (wall_length - gap_width)
+            self._draw_wall(grid, wx, wy, wall_angle, wall_length, rng.uniform(0.08, 0.2), gap_centre, gap_width)
+        return grid
+
+    def _cell(self, x: float, y: float) -> tuple[int, int]:
+        res = self.params.resolution
+        return int(y / res), int(x / res)
+
+    def _solvable(self, clearance: np.ndarray, start: tuple[float, float], goal: tuple[float, float]) -> bool:
+        p = self.params
+        if clearance[self._cell(*start)] < p.robot_radius + p.start_clearance:
+            return False
+        if clearance[self._cell(*goal)] < p.robot_radius + p.goal_clearance:
+            return False
+        labels, _ = ndimage.label(clearance > p.robot_radius + 0.5 * p.resolution)
+        start_label = labels[self._cell(*start)]
+        return start_label != 0 and start_label == labels[self._cell(*goal)]
+
+    def generate(self, rng: np.random.Generator, difficulty: float = 1.0, max_attempts: int = 30) -> Scenario:
+        """Draw one solvable scenario.
+
+        Args:
+            rng: source of randomness (the scenario is a function of its state).
+            difficulty: in [0, 1]; scales the obstacle count and the blocker and wall chances.
+            max_attempts: layouts drawn before falling back to an obstacle-free world.
+        """
+        if not 0.0 <= difficulty <= 1.0:
+            raise ValueError(f"difficulty must be in [0, 1], got {difficulty!r}")
+        p = self.params
+        centre = p.world_size / 2
+        for _ in range(max_attempts):
+            sx = centre + rng.uniform(-0.5, 0.5)
+            sy = centre + rng.uniform(-0.5, 0.5)
+            distance = rng.uniform(p.goal_distance_min, p.goal_distance_max)
+            direction = rng.uniform(-math.pi, math.pi)
+            gx = sx + distance * math.cos(direction)
+            gy = sy + distance * math.sin(direction)
+            yaw = rng.uniform(-math.pi, math.pi)
+            lethal = self._layout(rng, difficulty, (sx, sy), (gx, gy))
+            clearance = self._clearance(lethal)
+            if self._solvable(clearance, (sx, sy), (gx, gy)):
+                return self._finish(lethal, clearance, (sx, sy, yaw), (gx, gy))
+        lethal = np.zeros((self.cells, self.cells), dtype=bool)
+        return self._finish(lethal, self._clearance(lethal), (sx, sy, yaw), (gx, gy))
+
+    def _clearance(self, lethal: np.ndarray) -> np.ndarray:
+        if not lethal.any():
+            return np.full(lethal.shape, np.inf)
+        return ndimage.distance_transform_edt(~lethal) * self.params.resolution
+
+    def _finish(self, lethal: np.ndarray, clearance: np.ndarray, start: tuple[float, float, float], goal: tuple[float, float]) -> Scenario:
+        p = self.params
+        raw = np.where(lethal, LETHAL_OBSTACLE, FREE_SPACE).astype(np.uint8)
+        costs = inflate(raw, p.resolution, InflationParams(p.robot_radius, p.inflation_radius, p.cost_scaling_factor))
+        return Scenario(lethal=lethal, costs=costs, clearance=clearance, resolution=p.resolution, start=start, goal=goal)

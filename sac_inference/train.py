@@ -1,0 +1,526 @@
+"""Soft Actor-Critic with DrQ/RAD image augmentation for SACPlanner, in one readable file.
+
+Run ``python -m sac_inference.train --help`` for the options. The structure follows DrQ:
+the critic owns the image encoder and trains it; the actor reads the encoder's features
+detached; the soft Q target is averaged over ``drq_k`` augmented next observations and the
+critic loss summed over ``drq_m`` augmented observations (``drq_k = drq_m = 1`` is RAD).
+Augmentation is a random shift: the angle axis is padded circularly (a shift rotates the
+scene by whole bins), the range axis by replicating the edge bins.
+
+Outputs, in ``output_dir``: ``log.jsonl`` (one JSON record per log interval and validation),
+``checkpoint.pt`` (+ ``replay.npz``) for ``--resume``, ``best_actor.pt`` (the actor with the
+highest validation success so far) and ``final_actor.pt``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import dataclasses
+import json
+import math
+import time
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from tqdm import tqdm
+
+from sac_inference.env import EnvConfig, SacPlannerEnv
+from sac_inference.evaluation import Purpose, evaluate, reset_episode
+from sac_inference.networks import ActorHead, DeterministicActor, TwinCritic
+from sac_inference.observation import VECTOR_SIZE
+
+
+@dataclass
+class TrainOptions:
+    """Options of a training run.
+
+    Attributes:
+        seed: seed of the networks, the action noise and the training episode stream.
+        total_env_steps: environment steps over all parallel environments.
+        max_wall_minutes: training stops early once this much wall time (minutes, resumed runs included) has passed.
+        num_envs: environments stepped side by side (one batched policy call per round).
+        learning_starts: env steps of uniformly random actions before updates begin.
+        updates_per_env_step: gradient updates per environment step (may be fractional).
+        buffer_size: replay capacity in transitions.
+        batch_size: transitions per update.
+        gamma: discount factor.
+        critic_tau: soft target update rate of the Q heads.
+        encoder_tau: soft target update rate of the encoder.
+        target_update_every: updates between target updates.
+        actor_update_every: updates between actor (and temperature) updates.
+        critic_lr: Adam learning rate of the critic and encoder.
+        actor_lr: Adam learning rate of the actor.
+        alpha_lr: Adam learning rate of the temperature.
+        initial_alpha: initial entropy temperature.
+        target_entropy: target policy entropy (None: minus the action dimension).
+        hidden: width of the MLP hidden layers.
+        feature_dim: size of the encoder output.
+        augment_pad: random shift amplitude in bins (0 disables augmentation).
+        drq_k: augmented next observations averaged in the Q target.
+        drq_m: augmented observations in the critic loss.
+        curriculum_start: obstacle difficulty at the start of training.
+        curriculum_env_steps: env steps over which difficulty rises linearly to 1.
+        validate_every: env steps between validation runs.
+        validation_episodes: episodes per validation run (validation stream, never the evaluation one).
+        checkpoint_every: env steps between checkpoints.
+        log_every: env steps between log records.
+        torch_threads: torch intra-op threads.
+        output_dir: folder for logs, checkpoints and actors.
+        save_replay: store the replay buffer beside the checkpoint so resume continues exactly.
+        progress: show a tqdm progress bar.
+    """
+
+    seed: int = 1
+    total_env_steps: int = 160_000
+    max_wall_minutes: float = 80.0
+    num_envs: int = 4
+    learning_starts: int = 2_000
+    updates_per_env_step: float = 0.5
+    buffer_size: int = 100_000
+    batch_size: int = 128
+    gamma: float = 0.99
+    critic_tau: float = 0.01
+    encoder_tau: float = 0.05
+    target_update_every: int = 2
+    actor_update_every: int = 2
+    critic_lr: float = 1e-3
+    actor_lr: float = 3e-4
+    alpha_lr: float = 3e-4
+    initial_alpha: float = 0.1
+    target_entropy: float | None = None
+    hidden: int = 256
+    feature_dim: int = 64
+    augment_pad: int = 1
+    drq_k: int = 1
+    drq_m: int = 1
+    curriculum_start: float = 0.3
+    curriculum_env_steps: int = 40_000
+    validate_every: int = 10_000
+    validation_episodes: int = 100
+    checkpoint_every: int = 10_000
+    log_every: int = 2_000
+    torch_threads: int = 2
+    output_dir: str = "results/sac"
+    save_replay: bool = True
+    progress: bool = True
+
+
+class ReplayBuffer:
+    """Circular buffer; images are stored as uint8 (cost values and 254 for the goal cell) to save memory."""
+
+    IMAGE_SCALE = 254.0
+
+    def __init__(self, capacity: int, image_shape: tuple[int, int, int], vector_dim: int, action_dim: int) -> None:
+        """Args:
+        capacity: number of transitions kept.
+        image_shape: (C, A, R) of the observation image.
+        vector_dim: observation vector length.
+        action_dim: action length.
+        """
+        self.capacity = capacity
+        self.images = np.zeros((capacity, *image_shape), dtype=np.uint8)
+        self.next_images = np.zeros((capacity, *image_shape), dtype=np.uint8)
+        self.vectors = np.zeros((capacity, vector_dim), dtype=np.float32)
+        self.next_vectors = np.zeros((capacity, vector_dim), dtype=np.float32)
+        self.actions = np.zeros((capacity, action_dim), dtype=np.float32)
+        self.rewards = np.zeros((capacity, 1), dtype=np.float32)
+        self.terminals = np.zeros((capacity, 1), dtype=np.float32)
+        self.position = 0
+        self.size = 0
+
+    def add(self, obs: dict, action: np.ndarray, reward: float, next_obs: dict, terminal: bool) -> None:
+        """Store one transition; ``terminal`` is True only for true ends (not truncation)."""
+        i = self.position
+        self.images[i] = np.rint(obs["image"] * self.IMAGE_SCALE)
+        self.next_images[i] = np.rint(next_obs["image"] * self.IMAGE_SCALE)
+        self.vectors[i] = obs["vector"]
+        self.next_vectors[i] = next_obs["vector"]
+        self.actions[i] = action
+        self.rewards[i] = reward
+        self.terminals[i] = float(terminal)
+        self.position = (i + 1) % self.capacity
+        self.size = min(self.size + 1, self.capacity)
+
+    def sample(self, rng: np.random.Generator, batch_size: int) -> dict[str, torch.Tensor]:
+        """A uniformly drawn batch as float tensors (images scaled back to [0, 1])."""
+        idx = rng.integers(0, self.size, size=batch_size)
+        scale = 1.0 / self.IMAGE_SCALE
+        return {
+            "image": torch.from_numpy(self.images[idx]).float() * scale,
+            "next_image": torch.from_numpy(self.next_images[idx]).float() * scale,
+            "vector": torch.from_numpy(self.vectors[idx]),
+            "next_vector": torch.from_numpy(self.next_vectors[idx]),
+            "action": torch.from_numpy(self.actions[idx]),
+            "reward": torch.from_numpy(self.rewards[idx]),
+            "terminal": torch.from_numpy(self.terminals[idx]),
+        }
+
+    def state(self) -> dict[str, np.ndarray]:
+        """Arrays to save for resuming."""
+        fields = ("images", "next_images", "vectors", "next_vectors", "actions", "rewards", "terminals")
+        data = {name: getattr(self, name)[: self.size] for name in fields}
+        data["position"] = np.array(self.position)
+        return data
+
+    def load(self, data: dict[str, np.ndarray]) -> None:
+        """Restore from :meth:`state` output."""
+        size = len(data["rewards"])
+        for name in ("images", "next_images", "vectors", "next_vectors", "actions", "rewards", "terminals"):
+            getattr(self, name)[:size] = data[name]
+        self.size = size
+        self.position = int(data["position"])
+
+
+def random_shift(images: torch.Tensor, pad: int, generator: torch.Generator) -> torch.Tensor:
+    """Shift each image independently by up to +-pad bins on both axes (circular in angle, replicate in range)."""
+    if pad <= 0:
+        return images
+    batch, _, height, width = images.shape
+    padded = F.pad(images, (0, 0, pad, pad), mode="circular")
+    padded = F.pad(padded, (pad, pad, 0, 0), mode="replicate")
+    dy = torch.randint(0, 2 * pad + 1, (batch,), generator=generator)
+    dx = torch.randint(0, 2 * pad + 1, (batch,), generator=generator)
+    rows = (dy[:, None] + torch.arange(height)[None, :])[:, None, :, None]
+    cols = (dx[:, None] + torch.arange(width)[None, :])[:, None, None, :]
+    b = torch.arange(batch)[:, None, None, None]
+    c = torch.arange(images.shape[1])[None, :, None, None]
+    return padded[b, c, rows, cols]
+
+
+class SacAgent:
+    """The critic (with the encoder), its target, the actor head and the temperature, with their optimisers."""
+
+    def __init__(self, options: TrainOptions, image_shape: tuple[int, int, int], action_dim: int = 2) -> None:
+        """Args:
+        options: training options (network sizes, learning rates, target rates).
+        image_shape: (C, A, R) of the observation image.
+        action_dim: action length.
+        """
+        self.options = options
+        self.critic = TwinCritic(image_shape, VECTOR_SIZE, action_dim, options.hidden, options.feature_dim)
+        self.critic_target = copy.deepcopy(self.critic)
+        for p in self.critic_target.parameters():
+            p.requires_grad_(False)
+        self.actor = ActorHead(options.feature_dim, VECTOR_SIZE, action_dim, options.hidden)
+        self.log_alpha = torch.tensor(math.log(options.initial_alpha), requires_grad=True)
+        self.target_entropy = -float(action_dim) if options.target_entropy is None else options.target_entropy
+        self.critic_optimizer = torch.optim.Adam(self.critic.parameters(), lr=options.critic_lr)
+        self.actor_optimizer = torch.optim.Adam(self.actor.parameters(), lr=options.actor_lr)
+        self.alpha_optimizer = torch.optim.Adam([self.log_alpha], lr=options.alpha_lr)
+        self.updates = 0
+
+    @property
+    def alpha(self) -> float:
+        """Current entropy temperature."""
+        return float(self.log_alpha.detach().exp())
+
+    @torch.no_grad()
+    def act(self, images: np.ndarray, vectors: np.ndarray, deterministic: bool) -> np.ndarray:
+        """Normalised actions (B, 2) for a batch of observations."""
+        features = self.critic.encoder(torch.from_numpy(images))
+        sampled, _, mean = self.actor.sample(features, torch.from_numpy(vectors))
+        return (mean if deterministic else sampled).numpy()
+
+    def update(self, batch: dict[str, torch.Tensor], generator: torch.Generator) -> dict[str, float]:
+        """One critic update, and every ``actor_update_every`` updates an actor and temperature update."""
+        o = self.options
+        alpha = self.log_alpha.exp().detach()
+        with torch.no_grad():
+            target = torch.zeros_like(batch["reward"])
+            for _ in range(o.drq_k):
+                next_image = random_shift(batch["next_image"], o.augment_pad, generator)
+                next_action, next_log_prob, _ = self.actor.sample(self.critic.encoder(next_image), batch["next_vector"])
+                tq1, tq2 = self.critic_target.q_values(self.critic_target.encoder(next_image), batch["next_vector"], next_action)
+                target += torch.min(tq1, tq2) - alpha * next_log_prob
+            target = batch["reward"] + o.gamma * (1.0 - batch["terminal"]) * target / o.drq_k
+        critic_loss = torch.zeros(())
+        first_features = None
+        for m in range(o.drq_m):
+            features = self.critic.encoder(random_shift(batch["image"], o.augment_pad, generator))
+            if m == 0:
+                first_features = features
+            q1, q2 = self.critic.q_values(features, batch["vector"], batch["action"])
+            critic_loss = critic_loss + F.mse_loss(q1, target) + F.mse_loss(q2, target)
+        self.critic_optimizer.zero_grad(set_to_none=True)
+        critic_loss.backward()
+        self.critic_optimizer.step()
+        stats = {"critic_loss": critic_loss.item() / o.drq_m, "q": q1.detach().mean().item()}
+
+        self.updates += 1
+        if self.updates % o.actor_update_every == 0:
+            features = first_features.detach()
+            action, log_prob, _ = self.actor.sample(features, batch["vector"])
+            q1, q2 = self.critic.q_values(features, batch["vector"], action)
+            actor_loss = (alpha * log_prob - torch.min(q1, q2)).mean()
+            self.actor_optimizer.zero_grad(set_to_none=True)
+            actor_loss.backward()
+            self.actor_optimizer.step()
+            alpha_loss = -(self.log_alpha * (log_prob.detach() + self.target_entropy)).mean()
+            self.alpha_optimizer.zero_grad(set_to_none=True)
+            alpha_loss.backward()
+            self.alpha_optimizer.step()
+            self.critic.zero_grad(set_to_none=True)
+            stats.update(actor_loss=actor_loss.item(), entropy=-log_prob.detach().mean().item())
+        if self.updates % o.target_update_every == 0:
+            soft_update(self.critic.encoder, self.critic_target.encoder, o.encoder_tau)
+            soft_update(self.critic.q1, self.critic_target.q1, o.critic_tau)
+            soft_update(self.critic.q2, self.critic_target.q2, o.critic_tau)
+        return stats
+
+    def deterministic_actor(self, env_config: EnvConfig) -> DeterministicActor:
+        """A detached copy of encoder + actor that outputs (v, w) in physical units."""
+        limits = env_config.limits
+        return DeterministicActor(
+            copy.deepcopy(self.critic.encoder).eval(),
+            copy.deepcopy(self.actor).eval(),
+            torch.from_numpy(limits.action_scale()),
+            torch.from_numpy(limits.action_bias()),
+        )
+
+    def state_dict(self) -> dict:
+        """Everything needed to resume."""
+        return {
+            "critic": self.critic.state_dict(),
+            "critic_target": self.critic_target.state_dict(),
+            "actor": self.actor.state_dict(),
+            "log_alpha": self.log_alpha.detach().clone(),
+            "critic_optimizer": self.critic_optimizer.state_dict(),
+            "actor_optimizer": self.actor_optimizer.state_dict(),
+            "alpha_optimizer": self.alpha_optimizer.state_dict(),
+            "updates": self.updates,
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        """Restore from :meth:`state_dict` output."""
+        self.critic.load_state_dict(state["critic"])
+        self.critic_target.load_state_dict(state["critic_target"])
+        self.actor.load_state_dict(state["actor"])
+        with torch.no_grad():
+            self.log_alpha.copy_(state["log_alpha"])
+        self.critic_optimizer.load_state_dict(state["critic_optimizer"])
+        self.actor_optimizer.load_state_dict(state["actor_optimizer"])
+        self.alpha_optimizer.load_state_dict(state["alpha_optimizer"])
+        self.updates = int(state["updates"])
+
+
+def soft_update(source: torch.nn.Module, target: torch.nn.Module, tau: float) -> None:
+    """target <- tau * source + (1 - tau) * target, parameter by parameter."""
+    with torch.no_grad():
+        for s, t in zip(source.parameters(), target.parameters()):
+            t.lerp_(s, tau)
+
+
+def save_actor(agent: SacAgent, env_config: EnvConfig, path: Path, extra: dict) -> None:
+    """Save the actor's weights with what export needs to rebuild it."""
+    torch.save(
+        {
+            "actor": agent.actor.state_dict(),
+            "encoder": agent.critic.encoder.state_dict(),
+            "options": dataclasses.asdict(agent.options),
+            **extra,
+        },
+        path,
+    )
+
+
+def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | None = None) -> dict:
+    """Run (or resume) training; returns a summary with the best validation success and timings."""
+    out = Path(options.output_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(options.torch_threads)
+    torch.manual_seed(options.seed)
+    env_config = env_config or EnvConfig()
+    envs = [SacPlannerEnv(env_config, difficulty=options.curriculum_start) for _ in range(options.num_envs)]
+    image_shape = env_config.polar.image_shape
+    agent = SacAgent(options, image_shape)
+    buffer = ReplayBuffer(options.buffer_size, image_shape, VECTOR_SIZE, 2)
+    rng = np.random.default_rng(options.seed)
+    generator = torch.Generator().manual_seed(options.seed)
+
+    env_steps = 0
+    episodes_started = 0
+    best_validation = -1.0
+    elapsed_before = 0.0
+    recent_success: deque[float] = deque(maxlen=100)
+    checkpoint_path = out / "checkpoint.pt"
+    replay_path = out / "replay.npz"
+    if resume:
+        if not checkpoint_path.is_file():
+            raise FileNotFoundError(f"cannot resume: no checkpoint at {checkpoint_path}")
+        state = torch.load(checkpoint_path, weights_only=False)
+        agent.load_state_dict(state["agent"])
+        env_steps = state["env_steps"]
+        episodes_started = state["episodes_started"]
+        best_validation = state["best_validation"]
+        elapsed_before = state["elapsed_s"]
+        recent_success.extend(state["recent_success"])
+        rng.bit_generator.state = state["numpy_rng"]
+        generator.set_state(state["torch_generator"])
+        torch.set_rng_state(state["torch_rng"])
+        if replay_path.is_file():
+            with np.load(replay_path) as data:
+                buffer.load({k: data[k] for k in data.files})
+
+    def difficulty() -> float:
+        if options.curriculum_env_steps <= 0:
+            return 1.0
+        frac = min(1.0, env_steps / options.curriculum_env_steps)
+        return options.curriculum_start + (1.0 - options.curriculum_start) * frac
+
+    observations = []
+    for e in envs:
+        e.set_difficulty(difficulty())
+        obs, _ = reset_episode(e, Purpose.TRAINING, options.seed, episodes_started)
+        episodes_started += 1
+        observations.append(obs)
+
+    log_file = (out / "log.jsonl").open("a")
+    start = time.monotonic()
+    update_time = 0.0
+    updates_at_start = agent.updates
+    update_credit = 0.0
+    stats: dict[str, float] = {}
+    bar = tqdm(total=options.total_env_steps, initial=env_steps, disable=not options.progress, unit="step", dynamic_ncols=True)
+
+    def save_checkpoint() -> None:
+        torch.save(
+            {
+                "agent": agent.state_dict(),
+                "env_steps": env_steps,
+                "episodes_started": episodes_started,
+                "best_validation": best_validation,
+                "elapsed_s": elapsed_before + time.monotonic() - start,
+                "recent_success": list(recent_success),
+                "numpy_rng": rng.bit_generator.state,
+                "torch_generator": generator.get_state(),
+                "torch_rng": torch.get_rng_state(),
+                "options": dataclasses.asdict(options),
+            },
+            checkpoint_path,
+        )
+        if options.save_replay:
+            np.savez(replay_path, **buffer.state())
+
+    last_validation_step = -1
+
+    def run_validation() -> None:
+        nonlocal best_validation, last_validation_step
+        last_validation_step = env_steps
+        result = evaluate(lambda im, ve: agent.act(im, ve, deterministic=True), options.validation_episodes, options.seed, Purpose.VALIDATION, env=envs[0])
+        write({"env_steps": env_steps, "validation_success": result.success_rate, "collisions": result.collisions, "timeouts": result.timeouts, "wall_s": elapsed_before + time.monotonic() - start})
+        tqdm.write(f"[{env_steps}] validation success {result.success_rate:.3f} (collisions {result.collisions}, timeouts {result.timeouts})")
+        if result.success_rate >= best_validation:
+            best_validation = result.success_rate
+            save_actor(agent, env_config, out / "best_actor.pt", {"env_steps": env_steps, "validation_success": best_validation})
+
+    def write(record: dict) -> None:
+        log_file.write(json.dumps(record) + "\n")
+        log_file.flush()
+
+    stopped_by_wall_clock = False
+    while env_steps < options.total_env_steps:
+        if elapsed_before + time.monotonic() - start > 60.0 * options.max_wall_minutes:
+            stopped_by_wall_clock = True
+            break
+        images = np.stack([o["image"] for o in observations])
+        vectors = np.stack([o["vector"] for o in observations])
+        if env_steps < options.learning_starts:
+            actions = rng.uniform(-1.0, 1.0, size=(len(envs), 2)).astype(np.float32)
+        else:
+            actions = agent.act(images, vectors, deterministic=False)
+        for i, e in enumerate(envs):
+            next_obs, reward, terminated, truncated, info = e.step(actions[i])
+            buffer.add(observations[i], actions[i], reward, next_obs, terminated)
+            if terminated or truncated:
+                recent_success.append(float(info["is_success"]))
+                e.set_difficulty(difficulty())
+                next_obs, _ = reset_episode(e, Purpose.TRAINING, options.seed, episodes_started)
+                episodes_started += 1
+            observations[i] = next_obs
+        env_steps += len(envs)
+        bar.update(len(envs))
+
+        if env_steps >= options.learning_starts:
+            update_credit += options.updates_per_env_step * len(envs)
+            t0 = time.monotonic()
+            while update_credit >= 1.0:
+                stats = agent.update(buffer.sample(rng, options.batch_size), generator)
+                update_credit -= 1.0
+            update_time += time.monotonic() - t0
+
+        wall = time.monotonic() - start
+        if env_steps % options.log_every < len(envs):
+            done_updates = agent.updates - updates_at_start
+            record = {
+                "env_steps": env_steps,
+                "episodes": episodes_started,
+                "updates": agent.updates,
+                "train_success_100": float(np.mean(recent_success)) if recent_success else 0.0,
+                "difficulty": difficulty(),
+                "alpha": agent.alpha,
+                "wall_s": elapsed_before + wall,
+                "updates_per_s": done_updates / update_time if update_time > 0 else 0.0,
+                "env_steps_per_s": env_steps / wall if wall > 0 else 0.0,
+                **stats,
+            }
+            write(record)
+            bar.set_postfix(success=f"{record['train_success_100']:.2f}", ups=f"{record['updates_per_s']:.1f}", alpha=f"{agent.alpha:.3f}")
+        if env_steps % options.validate_every < len(envs) and env_steps >= options.learning_starts:
+            run_validation()
+        if env_steps % options.checkpoint_every < len(envs):
+            save_checkpoint()
+
+    if env_steps >= options.learning_starts and last_validation_step != env_steps:
+        run_validation()
+    save_checkpoint()
+    bar.close()
+    wall = elapsed_before + time.monotonic() - start
+    save_actor(agent, env_config, out / "final_actor.pt", {"env_steps": env_steps})
+    summary = {
+        "env_steps": env_steps,
+        "episodes": episodes_started,
+        "updates": agent.updates,
+        "wall_s": wall,
+        "updates_per_s": (agent.updates - updates_at_start) / update_time if update_time > 0 else 0.0,
+        "best_validation_success": best_validation,
+        "stopped_by_wall_clock": stopped_by_wall_clock,
+        "train_success_100": float(np.mean(recent_success)) if recent_success else 0.0,
+    }
+    write({"summary": summary})
+    log_file.close()
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    return summary
+
+
+def parse_options(argv: list[str] | None = None) -> tuple[TrainOptions, bool]:
+    """Command-line flags, one per TrainOptions field (``--total-env-steps 1000``), plus ``--resume``."""
+    parser = argparse.ArgumentParser(description="Train SACPlanner with SAC + DrQ/RAD in the dummy environment.")
+    for f in dataclasses.fields(TrainOptions):
+        flag = "--" + f.name.replace("_", "-")
+        default = f.default
+        if isinstance(default, bool):
+            parser.add_argument(flag, type=lambda s: s.lower() in ("1", "true", "yes"), default=default, help=f"(default {default})")
+        elif default is None:
+            parser.add_argument(flag, type=float, default=None, help="(default: minus the action dimension)")
+        else:
+            parser.add_argument(flag, type=type(default), default=default, help=f"(default {default})")
+    parser.add_argument("--resume", action="store_true", help="continue from output_dir/checkpoint.pt")
+    args = vars(parser.parse_args(argv))
+    resume = args.pop("resume")
+    return TrainOptions(**args), resume
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Command-line entry point."""
+    options, resume = parse_options(argv)
+    summary = train(options, resume=resume)
+    print(json.dumps(summary))
+
+
+if __name__ == "__main__":
+    main()
