@@ -91,7 +91,7 @@ class SacPlannerEnv(gym.Env):
         super().__init__()
         self.config = config or EnvConfig()
         self.difficulty = difficulty
-        self._generator = ScenarioGenerator(self.config.scenario)
+        self.generator = ScenarioGenerator(self.config.scenario)
         self._kernel = gaussian_kernel(self.config.reward, self.config.scenario.resolution)
         self._scale = self.config.limits.action_scale()
         self._bias = self.config.limits.action_bias()
@@ -138,13 +138,19 @@ class SacPlannerEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         """Draw a new scenario; ``seed`` reseeds the generator, so equal seeds give equal episodes."""
         super().reset(seed=seed)
-        self.scenario = self._generator.generate(self.np_random, self.difficulty)
-        self._costmap = Costmap(self.scenario.costs, self.scenario.resolution, 0.0, 0.0)
-        self._occupancy = self.scenario.lethal.astype(np.float32)
-        self.pose = np.array(self.scenario.start, dtype=np.float64)
-        self.velocity = np.zeros(2)
+        scenario = self.generator.generate(self.np_random, self.difficulty)
+        velocity = (0.0, 0.0)
         if self.np_random.random() < self.config.initial_velocity_probability:
-            self.velocity = np.array([self.np_random.uniform(0.0, 0.7 * self.config.limits.max_linear), self.np_random.uniform(-0.3, 0.3)])
+            velocity = (self.np_random.uniform(0.0, 0.7 * self.config.limits.max_linear), self.np_random.uniform(-0.3, 0.3))
+        return self.load_scenario(scenario, velocity)
+
+    def load_scenario(self, scenario: Scenario, velocity: tuple[float, float] = (0.0, 0.0)) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+        """Start an episode on a given scenario with the robot moving at ``velocity`` (v, w); returns like reset()."""
+        self.scenario = scenario
+        self._costmap = Costmap(scenario.costs, scenario.resolution, 0.0, 0.0)
+        self._occupancy = scenario.lethal.astype(np.float32)
+        self.pose = np.array(scenario.start, dtype=np.float64)
+        self.velocity = np.array(velocity, dtype=np.float64)
         self.steps = 0
         distance, bearing = self._goal_polar()
         return self._observation(), {"distance": distance, "bearing": bearing}

@@ -199,6 +199,13 @@ class ScenarioGenerator:
             return np.full(lethal.shape, np.inf)
         return ndimage.distance_transform_edt(~lethal) * self.params.resolution
 
+    def from_obstacles(self, lethal: np.ndarray, start: tuple[float, float, float], goal: tuple[float, float]) -> Scenario:
+        """Scenario on a given obstacle grid (bool [my, mx], this generator's size), without solvability checks."""
+        lethal = np.asarray(lethal, dtype=bool)
+        if lethal.shape != (self.cells, self.cells):
+            raise ValueError(f"obstacle grid must be {self.cells} x {self.cells}, got {lethal.shape}")
+        return self._finish(lethal, self._clearance(lethal), start, goal)
+
     def _finish(self, lethal: np.ndarray, clearance: np.ndarray, start: tuple[float, float, float], goal: tuple[float, float]) -> Scenario:
         p = self.params
         raw = np.where(lethal, LETHAL_OBSTACLE, FREE_SPACE).astype(np.uint8)

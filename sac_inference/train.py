@@ -19,20 +19,24 @@ import copy
 import dataclasses
 import json
 import math
+import os
 import time
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-import torch
-import torch.nn.functional as F
-from tqdm import tqdm
+# On a shared CPU, spinning OpenMP workers stall each other: measured 1.5 vs 10 updates/s with 2 threads.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
-from sac_inference.env import EnvConfig, SacPlannerEnv
-from sac_inference.evaluation import Purpose, evaluate, reset_episode
-from sac_inference.networks import ActorHead, DeterministicActor, TwinCritic
-from sac_inference.observation import VECTOR_SIZE
+import numpy as np  # noqa: E402
+import torch  # noqa: E402
+import torch.nn.functional as F  # noqa: E402
+from tqdm import tqdm  # noqa: E402
+
+from sac_inference.env import EnvConfig, SacPlannerEnv  # noqa: E402
+from sac_inference.evaluation import Purpose, evaluate, reset_episode  # noqa: E402
+from sac_inference.networks import ActorHead, DeterministicActor, TwinCritic  # noqa: E402
+from sac_inference.observation import VECTOR_SIZE  # noqa: E402
 
 
 @dataclass
@@ -76,8 +80,8 @@ class TrainOptions:
     """
 
     seed: int = 1
-    total_env_steps: int = 160_000
-    max_wall_minutes: float = 80.0
+    total_env_steps: int = 200_000
+    max_wall_minutes: float = 70.0
     num_envs: int = 4
     learning_starts: int = 2_000
     updates_per_env_step: float = 0.5

@@ -1,0 +1,56 @@
+"""Command line: evaluate an exported model on held-out episodes of the training environment.
+
+Usage::
+
+    scripts/evaluate_sac --model sac_inference/models/sacplanner_polar_v1.pt --episodes 500 --seed 0
+
+Runs ``--episodes`` episodes of the evaluation stream for ``--seed`` (never used in training,
+for any seed) at full obstacle difficulty with the deterministic policy, prints the outcome
+counts and, as the last line, ``success_rate: X``. Exit status 2 when the model cannot be loaded.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import torch
+
+from sac_inference.env import EnvConfig
+from sac_inference.evaluation import Purpose, evaluate
+from sac_inference.policy import ModelLoadError, default_model_path, load_policy
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Parse the arguments, run the evaluation, print the result; returns the exit status."""
+    parser = argparse.ArgumentParser(description="Evaluate an exported SACPlanner model on held-out episodes.")
+    parser.add_argument("--model", type=Path, default=default_model_path(), help="TorchScript model file (card beside it)")
+    parser.add_argument("--episodes", type=int, default=500, help="number of episodes (default 500)")
+    parser.add_argument("--seed", type=int, default=0, help="evaluation seed, any integer >= 0 (default 0)")
+    parser.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
+    args = parser.parse_args(argv)
+    if args.episodes < 1:
+        parser.error(f"--episodes must be >= 1, got {args.episodes}")
+    if args.seed < 0:
+        parser.error(f"--seed must be >= 0, got {args.seed}")
+    torch.set_num_threads(args.threads)
+    try:
+        policy = load_policy(args.model)
+    except ModelLoadError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    limits = EnvConfig().limits
+    scale, bias = limits.action_scale(), limits.action_bias()
+    started = time.monotonic()
+    result = evaluate(lambda im, ve: (policy.commands(im, ve) - bias) / scale, args.episodes, args.seed, Purpose.EVALUATION)
+    print(f"model: {policy.model_id}")
+    print(f"episodes: {result.episodes} seed: {args.seed} successes: {result.successes} collisions: {result.collisions} timeouts: {result.timeouts}")
+    print(f"mean_steps_of_successes: {result.mean_steps:.1f} wall_s: {time.monotonic() - started:.1f}")
+    print(f"success_rate: {result.success_rate}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,184 @@
+"""Export a trained actor to TorchScript, evaluate it, and write its model card.
+
+Usage::
+
+    python -m sac_inference.export --actor results/sac/best_actor.pt \\
+        --training-dir results/sac --output sac_inference/models/sacplanner_polar_v1.pt \\
+        --episodes 500 --seed 0
+
+The exported module is a scripted DeterministicActor: tanh of the policy mean, rescaled to
+(v m/s, w rad/s) by buffers inside the module. The card (``.json`` and a ``.md`` rendering)
+records the training options, the source commit, the evaluation result, the observation
+version and spec, and the SHA-256 of the ``.pt`` file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import subprocess
+import time
+from pathlib import Path
+
+import torch
+
+from sac_inference.env import EnvConfig
+from sac_inference.evaluation import Purpose, evaluate
+from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder
+from sac_inference.observation import OBSERVATION_VERSION, VECTOR_SIZE
+from sac_inference.policy import VERSION_EXTRA_FILE, card_path_for, load_policy, sha256_of
+
+
+def actor_from_checkpoint(actor_file: str | Path, env_config: EnvConfig | None = None) -> DeterministicActor:
+    """Rebuild the eager DeterministicActor from a ``best_actor.pt`` / ``final_actor.pt`` training file."""
+    env_config = env_config or EnvConfig()
+    saved = torch.load(actor_file, map_location="cpu", weights_only=False)
+    options = saved["options"]
+    encoder = PolarEncoder(env_config.polar.image_shape, feature_dim=options["feature_dim"])
+    encoder.load_state_dict(saved["encoder"])
+    head = ActorHead(options["feature_dim"], VECTOR_SIZE, 2, options["hidden"])
+    head.load_state_dict(saved["actor"])
+    limits = env_config.limits
+    return DeterministicActor(encoder, head, torch.from_numpy(limits.action_scale()), torch.from_numpy(limits.action_bias())).eval()
+
+
+def save_torchscript(actor: DeterministicActor, path: str | Path) -> None:
+    """Script ``actor`` and save it with the observation version embedded in the archive."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    scripted = torch.jit.script(actor.eval())
+    torch.jit.save(scripted, str(path), _extra_files={VERSION_EXTRA_FILE: OBSERVATION_VERSION})
+
+
+def source_commit() -> str:
+    """Git commit of the source tree (with ``-dirty`` if it has uncommitted changes), or ``unknown``."""
+    here = Path(__file__).resolve().parent
+    try:
+        commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "."], cwd=here, capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return commit + ("-dirty" if dirty else "")
+
+
+def card_markdown(card: dict) -> str:
+    """Human-readable rendering of a model card."""
+    ev = card.get("evaluation", {})
+    tr = card.get("training", {})
+    lines = [
+        f"# Model card: {card['model_id']}",
+        "",
+        "SACPlanner actor (Soft Actor-Critic with DrQ/RAD augmentation) on the polar costmap observation.",
+        "",
+        f"- file: `{card['file']}`",
+        f"- SHA-256: `{card['sha256']}`",
+        f"- observation version: `{card['observation_version']}` (see docs/observation.md)",
+        "- output: (v m/s, w rad/s), the deterministic policy mean rescaled inside the module",
+        f"- source commit of the training code: `{tr.get('source_commit', 'unknown')}`",
+        f"- training: {tr.get('env_steps', '?')} env steps, {tr.get('episodes', '?')} episodes, {tr.get('updates', '?')} updates, "
+        f"{tr.get('wall_s', 0) / 60:.1f} min wall time, {tr.get('updates_per_s', 0):.1f} updates/s, selected at env step "
+        f"{tr.get('selected_env_steps', '?')} with validation success {tr.get('validation_success', '?')}",
+        f"- evaluation: success rate **{ev.get('success_rate', '?')}** on {ev.get('episodes', '?')} held-out episodes "
+        f"(seed {ev.get('seed', '?')}; {ev.get('collisions', '?')} collisions, {ev.get('timeouts', '?')} timeouts)",
+        f"- evaluation command: `{ev.get('command', '')}`",
+        "",
+        "## Robot limits",
+        "",
+        "```json",
+        json.dumps(card.get("robot_limits", {}), indent=2),
+        "```",
+        "",
+        "## Polar observation spec",
+        "",
+        "```json",
+        json.dumps(card["polar_spec"], indent=2),
+        "```",
+        "",
+        "## Training options",
+        "",
+        "```json",
+        json.dumps(card.get("training_options", {}), indent=2),
+        "```",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def write_card(card: dict, model_path: Path) -> None:
+    """Write ``card`` as ``<stem>.json`` and ``<stem>.md`` beside the model."""
+    card_path_for(model_path).write_text(json.dumps(card, indent=2) + "\n")
+    model_path.with_suffix(".md").write_text(card_markdown(card))
+
+
+def export(actor_file: Path, output: Path, episodes: int, seed: int, training_dir: Path | None, commit: str | None) -> dict:
+    """Export, write the card, evaluate the exported file through the loader, and update the card."""
+    env_config = EnvConfig()
+    actor = actor_from_checkpoint(actor_file, env_config)
+    save_torchscript(actor, output)
+    saved = torch.load(actor_file, map_location="cpu", weights_only=False)
+    summary = {}
+    if training_dir is not None and (training_dir / "summary.json").is_file():
+        summary = json.loads((training_dir / "summary.json").read_text())
+    sha = sha256_of(output)
+    card = {
+        "model_id": f"{output.stem}-{sha[:12]}",
+        "file": output.name,
+        "sha256": sha,
+        "observation_version": OBSERVATION_VERSION,
+        "polar_spec": env_config.polar.to_dict(),
+        "robot_limits": dataclasses.asdict(env_config.limits),
+        "environment": {
+            "control_period": env_config.control_period,
+            "max_steps": env_config.max_steps,
+            "goal_tolerance": env_config.goal_tolerance,
+            "robot_radius": env_config.scenario.robot_radius,
+            "reward": dataclasses.asdict(env_config.reward),
+        },
+        "training_options": saved["options"],
+        "training": {
+            "source_commit": commit or source_commit(),
+            "selected_env_steps": saved.get("env_steps"),
+            "validation_success": saved.get("validation_success"),
+            "torch_version": torch.__version__,
+            **{k: summary[k] for k in ("env_steps", "episodes", "updates", "wall_s", "updates_per_s") if k in summary},
+        },
+    }
+    write_card(card, output)
+    policy = load_policy(output)
+    scale = torch.from_numpy(env_config.limits.action_scale()).numpy()
+    bias = torch.from_numpy(env_config.limits.action_bias()).numpy()
+    started = time.monotonic()
+    result = evaluate(lambda im, ve: (policy.commands(im, ve) - bias) / scale, episodes, seed, Purpose.EVALUATION)
+    card["evaluation"] = {
+        "episodes": result.episodes,
+        "seed": seed,
+        "success_rate": result.success_rate,
+        "successes": result.successes,
+        "collisions": result.collisions,
+        "timeouts": result.timeouts,
+        "mean_steps_of_successes": result.mean_steps,
+        "wall_s": time.monotonic() - started,
+        "command": f"scripts/evaluate_sac --model sac_inference/models/{output.name} --episodes {episodes} --seed {seed}",
+    }
+    write_card(card, output)
+    return card
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Command-line entry point."""
+    parser = argparse.ArgumentParser(description="Export a trained SACPlanner actor to TorchScript with its model card.")
+    parser.add_argument("--actor", type=Path, required=True, help="best_actor.pt or final_actor.pt from training")
+    parser.add_argument("--output", type=Path, required=True, help="the .pt file to write (card goes beside it)")
+    parser.add_argument("--training-dir", type=Path, default=None, help="training output folder (for summary.json)")
+    parser.add_argument("--episodes", type=int, default=500, help="evaluation episodes (default 500)")
+    parser.add_argument("--seed", type=int, default=0, help="evaluation seed (default 0)")
+    parser.add_argument("--commit", default=None, help="source commit of the training code (default: git HEAD)")
+    args = parser.parse_args(argv)
+    card = export(args.actor, args.output, args.episodes, args.seed, args.training_dir, args.commit)
+    print(json.dumps(card["evaluation"]))
+    print(f"success_rate: {card['evaluation']['success_rate']}")
+
+
+if __name__ == "__main__":
+    main()

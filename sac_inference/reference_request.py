@@ -1,0 +1,43 @@
+"""A fixed, realistic service request (known costmap, pose, goal, velocity) for checks and benchmarks."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, InflationParams, inflate
+from sac_inference.service_handler import CommandRequest
+
+
+def reference_costmap(width: int = 120, height: int = 120, resolution: float = 0.05) -> np.ndarray:
+    """Inflated uint8 costmap [my, mx]: a 0.4 m box 1 m ahead of the centre, a wall on the left, unknown corner."""
+    grid = np.full((height, width), FREE_SPACE, dtype=np.uint8)
+    cx, cy = width // 2, height // 2
+    box = int(round(0.2 / resolution))
+    ahead = int(round(1.0 / resolution))
+    grid[cy - box : cy + box, cx + ahead - box : cx + ahead + box] = LETHAL_OBSTACLE
+    grid[cy + int(round(1.2 / resolution)), :] = LETHAL_OBSTACLE
+    costs = inflate(grid, resolution, InflationParams(inscribed_radius=0.22))
+    costs[:10, :10] = 255
+    return costs
+
+
+def reference_request() -> CommandRequest:
+    """Request with the reference costmap centred on the robot, which heads +x towards a goal behind the box."""
+    resolution = 0.05
+    costs = reference_costmap(resolution=resolution)
+    height, width = costs.shape
+    return CommandRequest(
+        costmap_data=costs.tobytes(),
+        costmap_width=width,
+        costmap_height=height,
+        costmap_resolution=resolution,
+        costmap_origin_x=-width * resolution / 2,
+        costmap_origin_y=-height * resolution / 2,
+        robot_x=0.0,
+        robot_y=0.0,
+        robot_yaw=0.1,
+        goal_x=2.0,
+        goal_y=-0.3,
+        current_linear_velocity=0.3,
+        current_angular_velocity=0.0,
+    )

@@ -1,0 +1,170 @@
+"""Request handling of the SACPlanner inference service, independent of ROS.
+
+The handler reads requests by field name (the fields of ``srv/SacCommand.srv``), so it
+accepts the generated rospy request class as well as any object with the same attributes.
+A malformed request never raises: it gets a reply with ``success = False``, zero velocities
+and an ``error_message`` naming the problem.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from sac_inference.observation import Costmap, build_observation
+from sac_inference.policy import LoadedPolicy
+
+
+class RequestError(ValueError):
+    """A request that cannot be answered; the message is sent back to the caller."""
+
+
+@dataclass
+class CommandRequest:
+    """Plain mirror of the service request (same field names and units as srv/SacCommand.srv).
+
+    Attributes:
+        costmap_data: raw cost values, row-major (index = my * width + mx).
+        costmap_width: cells along x.
+        costmap_height: cells along y.
+        costmap_resolution: cell size (m).
+        costmap_origin_x: x (m) of the lower-left corner of cell (0, 0).
+        costmap_origin_y: y (m) of the lower-left corner of cell (0, 0).
+        robot_x: robot x (m).
+        robot_y: robot y (m).
+        robot_yaw: robot heading (rad).
+        goal_x: goal waypoint x (m).
+        goal_y: goal waypoint y (m).
+        current_linear_velocity: current v (m/s).
+        current_angular_velocity: current w (rad/s).
+    """
+
+    costmap_data: Any
+    costmap_width: int
+    costmap_height: int
+    costmap_resolution: float
+    costmap_origin_x: float
+    costmap_origin_y: float
+    robot_x: float
+    robot_y: float
+    robot_yaw: float
+    goal_x: float
+    goal_y: float
+    current_linear_velocity: float = 0.0
+    current_angular_velocity: float = 0.0
+
+
+@dataclass
+class CommandReply:
+    """Plain mirror of the service response.
+
+    Attributes:
+        success: True when the velocities are the policy's answer.
+        error_message: why the request was rejected (empty on success).
+        linear_velocity: commanded v (m/s), 0 on failure.
+        angular_velocity: commanded w (rad/s), 0 on failure.
+        inference_time_s: time spent on observation and policy (s).
+        model_id: identifier of the answering model.
+    """
+
+    success: bool
+    error_message: str
+    linear_velocity: float
+    angular_velocity: float
+    inference_time_s: float
+    model_id: str
+
+
+def _finite(name: str, value: Any) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError) as error:
+        raise RequestError(f"{name} is not a number: {value!r}") from error
+    if not math.isfinite(number):
+        raise RequestError(f"{name} must be finite, got {number}")
+    return number
+
+
+def _cost_array(data: Any, width: int, height: int) -> np.ndarray:
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        values = np.frombuffer(bytes(data), dtype=np.uint8)
+    else:
+        try:
+            raw = np.asarray(data)
+        except (TypeError, ValueError) as error:
+            raise RequestError(f"costmap_data is not a sequence of cost values: {error}") from error
+        if raw.ndim != 1 or (raw.size and not np.issubdtype(raw.dtype, np.integer)):
+            raise RequestError(f"costmap_data must be a flat sequence of integers, got dtype {raw.dtype} shape {raw.shape}")
+        if raw.size and (raw.min() < 0 or raw.max() > 255):
+            raise RequestError(f"costmap_data values must be in [0, 255], got [{raw.min()}, {raw.max()}]")
+        values = raw.astype(np.uint8)
+    if values.size != width * height:
+        raise RequestError(f"costmap_data has {values.size} values but costmap_width * costmap_height = {width} * {height} = {width * height}")
+    return values.reshape(height, width)
+
+
+def costmap_from_request(request: Any) -> Costmap:
+    """Validated costmap of a request; raises RequestError naming the first problem found."""
+    try:
+        width = int(request.costmap_width)
+        height = int(request.costmap_height)
+    except (TypeError, ValueError) as error:
+        raise RequestError(f"costmap size is not an integer: {error}") from error
+    if width <= 0 or height <= 0:
+        raise RequestError(f"costmap size must be positive, got {width} x {height}")
+    resolution = _finite("costmap_resolution", request.costmap_resolution)
+    if resolution <= 0:
+        raise RequestError(f"costmap_resolution must be > 0, got {resolution}")
+    origin_x = _finite("costmap_origin_x", request.costmap_origin_x)
+    origin_y = _finite("costmap_origin_y", request.costmap_origin_y)
+    return Costmap(_cost_array(request.costmap_data, width, height), resolution, origin_x, origin_y)
+
+
+class SacCommandHandler:
+    """Answers service requests with the loaded policy."""
+
+    def __init__(self, policy: LoadedPolicy) -> None:
+        """Args: policy: the verified model that answers every request."""
+        self.policy = policy
+
+    def compute(self, request: Any) -> CommandReply:
+        """Reply to one request; never raises."""
+        started = time.perf_counter()
+        try:
+            costmap = costmap_from_request(request)
+            pose = (_finite("robot_x", request.robot_x), _finite("robot_y", request.robot_y), _finite("robot_yaw", request.robot_yaw))
+            goal = (_finite("goal_x", request.goal_x), _finite("goal_y", request.goal_y))
+            velocity = (_finite("current_linear_velocity", request.current_linear_velocity), _finite("current_angular_velocity", request.current_angular_velocity))
+            if not costmap.contains(*goal):
+                raise RequestError(f"goal ({goal[0]:.3f}, {goal[1]:.3f}) lies outside the costmap")
+            if not costmap.contains(pose[0], pose[1]):
+                raise RequestError(f"robot position ({pose[0]:.3f}, {pose[1]:.3f}) lies outside the costmap")
+            observation = build_observation(costmap, pose, goal, velocity, self.policy.spec)
+            linear, angular = self.policy.command(observation)
+            if not (math.isfinite(linear) and math.isfinite(angular)):
+                raise RequestError(f"policy produced a non-finite command ({linear}, {angular})")
+        except RequestError as error:
+            return self._failure(str(error), started)
+        except Exception as error:  # a bad request must never take the node down
+            return self._failure(f"internal error: {type(error).__name__}: {error}", started)
+        return CommandReply(True, "", linear, angular, time.perf_counter() - started, self.policy.model_id)
+
+    def _failure(self, message: str, started: float) -> CommandReply:
+        return CommandReply(False, message, 0.0, 0.0, time.perf_counter() - started, self.policy.model_id)
+
+    def handle(self, request: Any, response_type: Callable[..., Any]) -> Any:
+        """Reply to ``request`` as an instance of ``response_type`` (e.g. the generated SacCommandResponse)."""
+        reply = self.compute(request)
+        return response_type(
+            success=reply.success,
+            error_message=reply.error_message,
+            linear_velocity=reply.linear_velocity,
+            angular_velocity=reply.angular_velocity,
+            inference_time_s=reply.inference_time_s,
+            model_id=reply.model_id,
+        )
