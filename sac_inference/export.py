@@ -6,7 +6,7 @@ Usage::
         --training-dir results/sac --output sac_inference/models/sacplanner_polar_v1.pt \\
         --episodes 500 --seed 0
 
-The exported module is a scripted DeterministicActor: tanh of the policy mean, rescaled to
+The exported module is a traced DeterministicActor: tanh of the policy mean, rescaled to
 (v m/s, w rad/s) by buffers inside the module. The card (``.json`` and a ``.md`` rendering)
 records the training options, the source commit, the evaluation result, the observation
 version and spec, and the SHA-256 of the ``.pt`` file.
@@ -43,12 +43,18 @@ def actor_from_checkpoint(actor_file: str | Path, env_config: EnvConfig | None =
     return DeterministicActor(encoder, head, torch.from_numpy(limits.action_scale()), torch.from_numpy(limits.action_bias())).eval()
 
 
-def save_torchscript(actor: DeterministicActor, path: str | Path) -> None:
-    """Script ``actor`` and save it with the observation version embedded in the archive."""
+def save_torchscript(actor: DeterministicActor, path: str | Path, image_shape: tuple[int, int, int] | None = None) -> None:
+    """Trace ``actor`` to TorchScript and save it with the observation version embedded in the archive.
+
+    The network has no data-dependent control flow, so the trace holds for any batch size.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    scripted = torch.jit.script(actor.eval())
-    torch.jit.save(scripted, str(path), _extra_files={VERSION_EXTRA_FILE: OBSERVATION_VERSION})
+    image_shape = image_shape or EnvConfig().polar.image_shape
+    example = (torch.zeros(2, *image_shape), torch.zeros(2, VECTOR_SIZE))
+    with torch.no_grad():
+        traced = torch.jit.trace(actor.eval(), example)
+    torch.jit.save(traced, str(path), _extra_files={VERSION_EXTRA_FILE: OBSERVATION_VERSION})
 
 
 def source_commit() -> str:

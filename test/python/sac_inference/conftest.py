@@ -1,0 +1,51 @@
+"""Shared fixtures of the sac_inference tests."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+
+REPO_ROOT = Path(__file__).resolve().parents[3]
+if str(REPO_ROOT) not in sys.path:
+    sys.path.insert(0, str(REPO_ROOT))
+
+from sac_inference.env import EnvConfig  # noqa: E402
+from sac_inference.export import write_card  # noqa: E402
+from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder  # noqa: E402
+from sac_inference.observation import OBSERVATION_VERSION, VECTOR_SIZE  # noqa: E402
+from sac_inference.export import save_torchscript  # noqa: E402
+from sac_inference.policy import sha256_of  # noqa: E402
+
+
+def make_actor(seed: int = 0) -> DeterministicActor:
+    """Eager actor with random weights and the default robot limits."""
+    torch.manual_seed(seed)
+    config = EnvConfig()
+    encoder = PolarEncoder(config.polar.image_shape, feature_dim=64)
+    head = ActorHead(64, VECTOR_SIZE, 2, 256)
+    limits = config.limits
+    return DeterministicActor(encoder, head, torch.from_numpy(limits.action_scale()), torch.from_numpy(limits.action_bias())).eval()
+
+
+def write_model(actor: DeterministicActor, path: Path) -> Path:
+    """Export ``actor`` to ``path`` with a minimal valid card beside it."""
+    save_torchscript(actor, path)
+    sha = sha256_of(path)
+    card = {
+        "model_id": f"test-{sha[:8]}",
+        "file": path.name,
+        "sha256": sha,
+        "observation_version": OBSERVATION_VERSION,
+        "polar_spec": EnvConfig().polar.to_dict(),
+    }
+    write_card(card, path)
+    return path
+
+
+@pytest.fixture(scope="session")
+def random_model(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """Path of an exported random-weight model with its card."""
+    return write_model(make_actor(), tmp_path_factory.mktemp("model") / "random_actor.pt")

@@ -1,0 +1,81 @@
+"""A few hundred steps of real training, checkpoint resume, and the augmentation."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from sac_inference.export import actor_from_checkpoint
+from sac_inference.train import TrainOptions, parse_options, random_shift, train
+
+
+def smoke_options(output_dir: Path, total: int) -> TrainOptions:
+    return TrainOptions(
+        seed=5,
+        total_env_steps=total,
+        num_envs=2,
+        learning_starts=100,
+        updates_per_env_step=0.5,
+        buffer_size=2_000,
+        batch_size=32,
+        validate_every=10_000,
+        validation_episodes=3,
+        checkpoint_every=100,
+        log_every=100,
+        curriculum_env_steps=200,
+        output_dir=str(output_dir),
+        torch_threads=1,
+        progress=False,
+    )
+
+
+def test_training_runs_checkpoints_and_resumes(tmp_path: Path) -> None:
+    summary = train(smoke_options(tmp_path, 200))
+    assert summary["env_steps"] == 200
+    # 2 envs, 0.5 updates per env step: one update per round from env step 100 to 200 -> 51 updates
+    assert summary["updates"] == 51
+    for name in ("checkpoint.pt", "replay.npz", "best_actor.pt", "final_actor.pt", "summary.json", "log.jsonl"):
+        assert (tmp_path / name).is_file(), name
+    records = [json.loads(line) for line in (tmp_path / "log.jsonl").read_text().splitlines()]
+    losses = [r["critic_loss"] for r in records if "critic_loss" in r]
+    assert losses and all(math.isfinite(x) for x in losses)
+    assert any("validation_success" in r for r in records)
+
+    resumed = train(smoke_options(tmp_path, 260), resume=True)
+    assert resumed["env_steps"] == 260
+    assert resumed["updates"] == 51 + 30
+    actor = actor_from_checkpoint(tmp_path / "final_actor.pt")
+    with torch.no_grad():
+        command = actor(torch.zeros(1, 2, 48, 30), torch.zeros(1, 5))
+    assert command.shape == (1, 2) and torch.all(torch.isfinite(command))
+
+
+def test_parse_options_maps_flags_to_fields() -> None:
+    options, resume = parse_options(["--total-env-steps", "1234", "--augment-pad", "0", "--progress", "false", "--resume"])
+    assert options.total_env_steps == 1234 and options.augment_pad == 0 and options.progress is False
+    assert resume
+
+
+def test_random_shift_is_circular_in_angle_and_replicates_range() -> None:
+    images = torch.arange(2 * 6 * 5, dtype=torch.float32).reshape(1, 2, 6, 5).repeat(64, 1, 1, 1)
+    generator = torch.Generator().manual_seed(0)
+    shifted = random_shift(images, 1, generator)
+    assert shifted.shape == images.shape
+    seen = set()
+    for sample in shifted:
+        # each sample equals the image rolled by dy in angle and shifted by dx (edge-replicated) in range
+        matched = False
+        for dy in (-1, 0, 1):
+            rolled = torch.roll(images[0], shifts=dy, dims=1)
+            for dx in (-1, 0, 1):
+                idx = np.clip(np.arange(5) - dx, 0, 4)
+                if torch.equal(sample, rolled[:, :, idx]):
+                    matched = True
+                    seen.add((dy, dx))
+        assert matched
+    assert len(seen) == 9
+    assert torch.equal(random_shift(images, 0, generator), images)
