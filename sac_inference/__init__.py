@@ -1,0 +1,1 @@
+"""sac_inference: the learned half of hybrid_local_planner (SACPlanner)."""

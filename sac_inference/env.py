@@ -11,14 +11,26 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from sac_inference.observation import VECTOR_LIMIT, VECTOR_SIZE, Costmap, PolarSpec, build_observation, goal_in_robot_frame
-from sac_inference.reward import RewardParams, gaussian_kernel, proximity_penalty, step_reward
+from sac_inference.observation import (
+    VECTOR_LIMIT,
+    VECTOR_SIZE,
+    Costmap,
+    PolarSpec,
+    build_observation,
+    goal_in_robot_frame,
+)
+from sac_inference.reward import (
+    RewardParams,
+    gaussian_kernel,
+    proximity_penalty,
+    step_reward,
+)
 from sac_inference.scenario import Scenario, ScenarioGenerator, ScenarioParams
 
 
@@ -81,7 +93,7 @@ class EnvConfig:
 class SacPlannerEnv(gym.Env):
     """The dummy environment; ``info["is_success"]`` tells whether the waypoint was reached."""
 
-    metadata = {"render_modes": []}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
 
     def __init__(self, config: EnvConfig | None = None, difficulty: float = 1.0) -> None:
         """Args:
@@ -129,7 +141,7 @@ class SacPlannerEnv(gym.Env):
 
     def _clearance_at(self, x: float, y: float) -> float:
         res = self.scenario.resolution
-        mx, my = int(math.floor(x / res)), int(math.floor(y / res))
+        mx, my = math.floor(x / res), math.floor(y / res)
         height, width = self.scenario.clearance.shape
         if 0 <= mx < width and 0 <= my < height:
             return float(self.scenario.clearance[my, mx])

@@ -27,7 +27,12 @@ from sac_inference.env import EnvConfig
 from sac_inference.evaluation import Purpose, evaluate
 from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder
 from sac_inference.observation import OBSERVATION_VERSION, VECTOR_SIZE
-from sac_inference.policy import VERSION_EXTRA_FILE, card_path_for, load_policy, sha256_of
+from sac_inference.policy import (
+    VERSION_EXTRA_FILE,
+    card_path_for,
+    load_policy,
+    sha256_of,
+)
 
 
 def actor_from_checkpoint(actor_file: str | Path, env_config: EnvConfig | None = None) -> DeterministicActor:
@@ -82,11 +87,15 @@ def card_markdown(card: dict) -> str:
         f"- observation version: `{card['observation_version']}` (see docs/observation.md)",
         "- output: (v m/s, w rad/s), the deterministic policy mean rescaled inside the module",
         f"- source commit of the training code: `{tr.get('source_commit', 'unknown')}`",
-        f"- training: {tr.get('env_steps', '?')} env steps, {tr.get('episodes', '?')} episodes, {tr.get('updates', '?')} updates, "
-        f"{tr.get('wall_s', 0) / 60:.1f} min wall time, {tr.get('updates_per_s', 0):.1f} updates/s, selected at env step "
-        f"{tr.get('selected_env_steps', '?')} with validation success {tr.get('validation_success', '?')}",
-        f"- evaluation: success rate **{ev.get('success_rate', '?')}** on {ev.get('episodes', '?')} held-out episodes "
-        f"(seed {ev.get('seed', '?')}; {ev.get('collisions', '?')} collisions, {ev.get('timeouts', '?')} timeouts)",
+        (
+            f"- training: {tr.get('env_steps', '?')} env steps, {tr.get('episodes', '?')} episodes, {tr.get('updates', '?')} updates, "
+            f"{tr.get('wall_s', 0) / 60:.1f} min wall time, {tr.get('updates_per_s', 0):.1f} updates/s, selected at env step "
+            f"{tr.get('selected_env_steps', '?')} with validation success {tr.get('validation_success', '?')}"
+        ),
+        (
+            f"- evaluation: success rate **{ev.get('success_rate', '?')}** on {ev.get('episodes', '?')} held-out episodes "
+            f"(seed {ev.get('seed', '?')}; {ev.get('collisions', '?')} collisions, {ev.get('timeouts', '?')} timeouts)"
+        ),
         f"- evaluation command: `{ev.get('command', '')}`",
         "",
         "## Robot limits",

@@ -200,7 +200,7 @@ def goal_in_robot_frame(robot_x: float, robot_y: float, robot_yaw: float, goal_x
 
 def goal_bin(distance: float, bearing: float, spec: PolarSpec) -> tuple[int, int]:
     """(row, column) of the goal cell; goals beyond max_range go to the last column."""
-    row = (int(round(bearing / spec.angle_bin_size)) + spec.heading_row) % spec.num_angle_bins
+    row = (round(bearing / spec.angle_bin_size) + spec.heading_row) % spec.num_angle_bins
     column = min(int(distance / spec.range_bin_size), spec.num_range_bins - 1)
     return row, column
 

@@ -19,7 +19,12 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from sac_inference.observation import OBSERVATION_VERSION, VECTOR_SIZE, Observation, PolarSpec
+from sac_inference.observation import (
+    OBSERVATION_VERSION,
+    VECTOR_SIZE,
+    Observation,
+    PolarSpec,
+)
 
 DEFAULT_MODEL_NAME = "sacplanner_polar_v1"
 """Stem of the shipped model's files in ``sac_inference/models/``."""

@@ -12,10 +12,10 @@ def reference_costmap(width: int = 120, height: int = 120, resolution: float = 0
     """Inflated uint8 costmap [my, mx]: a 0.4 m box 1 m ahead of the centre, a wall on the left, unknown corner."""
     grid = np.full((height, width), FREE_SPACE, dtype=np.uint8)
     cx, cy = width // 2, height // 2
-    box = int(round(0.2 / resolution))
-    ahead = int(round(1.0 / resolution))
+    box = round(0.2 / resolution)
+    ahead = round(1.0 / resolution)
     grid[cy - box : cy + box, cx + ahead - box : cx + ahead + box] = LETHAL_OBSTACLE
-    grid[cy + int(round(1.2 / resolution)), :] = LETHAL_OBSTACLE
+    grid[cy + round(1.2 / resolution), :] = LETHAL_OBSTACLE
     costs = inflate(grid, resolution, InflationParams(inscribed_radius=0.22))
     costs[:10, :10] = 255
     return costs

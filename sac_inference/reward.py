@@ -47,7 +47,7 @@ def progress_reward(d_old: float, d_new: float, bearing_old: float, bearing_new:
 
 def gaussian_kernel(params: RewardParams, resolution: float) -> np.ndarray:
     """Square truncated Gaussian kernel on the grid, (2k + 1) cells a side, summing to kernel_weight."""
-    k = int(math.floor(params.kernel_half_width / resolution + 1e-9))
+    k = math.floor(params.kernel_half_width / resolution + 1e-9)
     offsets = np.arange(-k, k + 1) * resolution
     squared = offsets[None, :] ** 2 + offsets[:, None] ** 2
     kernel = np.exp(-squared / (2.0 * params.kernel_sigma**2))
@@ -60,8 +60,8 @@ def proximity_penalty(occupancy: np.ndarray, resolution: float, x: float, y: flo
     Cells of the kernel that fall outside the grid count as free.
     """
     k = kernel.shape[0] // 2
-    cx = int(math.floor(x / resolution))
-    cy = int(math.floor(y / resolution))
+    cx = math.floor(x / resolution)
+    cy = math.floor(y / resolution)
     height, width = occupancy.shape
     x0, x1 = max(0, cx - k), min(width, cx + k + 1)
     y0, y1 = max(0, cy - k), min(height, cy + k + 1)

@@ -20,6 +20,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Self
 
 from sac_inference.generated_service import service_types
 
@@ -49,7 +50,7 @@ class ServiceLoopback:
         self._node_log = None
         self._saved_uri: str | None = None
 
-    def __enter__(self) -> ServiceLoopback:
+    def __enter__(self) -> Self:
         if shutil.which("rosmaster") is None:
             raise RuntimeError("rosmaster is not installed")
         port = free_port()
@@ -92,8 +93,8 @@ class ServiceLoopback:
             try:
                 if SERVICE_NAME in (rosservice.get_service_list() or []):
                     return
-            except Exception:  # the master may still be settling
-                pass
+            except rosservice.ROSServiceIOException:
+                pass  # the master may still be settling
             if time.monotonic() > deadline:
                 raise RuntimeError(f"service {SERVICE_NAME} did not appear within {self.startup_timeout_s} s")
             time.sleep(0.2)

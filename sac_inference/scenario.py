@@ -82,7 +82,7 @@ class ScenarioGenerator:
     def __init__(self, params: ScenarioParams) -> None:
         """Args: params: how scenarios are drawn."""
         self.params = params
-        self.cells = int(round(params.world_size / params.resolution))
+        self.cells = round(params.world_size / params.resolution)
         centres = (np.arange(self.cells) + 0.5) * params.resolution
         self._x = centres[None, :]
         self._y = centres[:, None]
@@ -131,7 +131,7 @@ class ScenarioGenerator:
         length = math.hypot(gx - sx, gy - sy)
         heading = math.atan2(gy - sy, gx - sx)
         mid_x, mid_y = (sx + gx) / 2, (sy + gy) / 2
-        count = int(rng.integers(0, int(round(p.scatter_obstacles_max * difficulty)) + 1))
+        count = int(rng.integers(0, round(p.scatter_obstacles_max * difficulty) + 1))
         for _ in range(count):
             r = p.scatter_radius * math.sqrt(rng.random())
             a = rng.uniform(-math.pi, math.pi)

@@ -150,7 +150,7 @@ class SacCommandHandler:
                 raise RequestError(f"policy produced a non-finite command ({linear}, {angular})")
         except RequestError as error:
             return self._failure(str(error), started)
-        except Exception as error:  # a bad request must never take the node down
+        except Exception as error:  # noqa: BLE001 - a bad request must never take the node down
             return self._failure(f"internal error: {type(error).__name__}: {error}", started)
         return CommandReply(True, "", linear, angular, time.perf_counter() - started, self.policy.model_id)
 

@@ -28,15 +28,15 @@ from pathlib import Path
 # On a shared CPU, spinning OpenMP workers stall each other: measured 1.5 vs 10 updates/s with 2 threads.
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
-import numpy as np  # noqa: E402
-import torch  # noqa: E402
-import torch.nn.functional as F  # noqa: E402
-from tqdm import tqdm  # noqa: E402
+import numpy as np
+import torch
+import torch.nn.functional as F
+from tqdm import tqdm
 
-from sac_inference.env import EnvConfig, SacPlannerEnv  # noqa: E402
-from sac_inference.evaluation import Purpose, evaluate, reset_episode  # noqa: E402
-from sac_inference.networks import ActorHead, DeterministicActor, TwinCritic  # noqa: E402
-from sac_inference.observation import VECTOR_SIZE  # noqa: E402
+from sac_inference.env import EnvConfig, SacPlannerEnv
+from sac_inference.evaluation import Purpose, evaluate, reset_episode
+from sac_inference.networks import ActorHead, DeterministicActor, TwinCritic
+from sac_inference.observation import VECTOR_SIZE
 
 
 @dataclass

@@ -20,7 +20,6 @@ from sac_inference.observation import Costmap, build_observation
 from sac_inference.policy import load_policy
 from sac_inference.reference_request import reference_costmap, reference_request
 
-
 SacCommand, SacCommandRequest, _ = service_types()
 
 

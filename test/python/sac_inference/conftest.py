@@ -12,12 +12,14 @@ REPO_ROOT = Path(__file__).resolve().parents[3]
 if str(REPO_ROOT) not in sys.path:
     sys.path.insert(0, str(REPO_ROOT))
 
-from sac_inference.env import EnvConfig  # noqa: E402
-from sac_inference.export import write_card  # noqa: E402
-from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder  # noqa: E402
-from sac_inference.observation import OBSERVATION_VERSION, VECTOR_SIZE  # noqa: E402
-from sac_inference.export import save_torchscript  # noqa: E402
-from sac_inference.policy import sha256_of  # noqa: E402
+from sac_inference.env import EnvConfig
+from sac_inference.export import (
+    save_torchscript,
+    write_card,
+)
+from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder
+from sac_inference.observation import OBSERVATION_VERSION, VECTOR_SIZE
+from sac_inference.policy import sha256_of
 
 
 def make_actor(seed: int = 0) -> DeterministicActor:

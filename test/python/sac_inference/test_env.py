@@ -41,7 +41,7 @@ def test_equal_seeds_give_equal_episodes_and_different_seeds_differ() -> None:
     obs_b, _ = b.reset(seed=7)
     np.testing.assert_array_equal(obs_a["image"], obs_b["image"])
     np.testing.assert_array_equal(a.scenario.lethal, b.scenario.lethal)
-    obs_c, _ = b.reset(seed=8)
+    _obs_c, _ = b.reset(seed=8)
     assert not np.array_equal(a.scenario.lethal, b.scenario.lethal) or a.scenario.goal != b.scenario.goal
 
 
@@ -76,7 +76,7 @@ def test_steps_respect_velocity_and_acceleration_limits() -> None:
     dt = CONFIG.control_period
     for _ in range(200):
         before = env.velocity.copy()
-        obs, reward, terminated, truncated, info = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        obs, reward, terminated, truncated, _info = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
         assert env.observation_space.contains(obs)
         assert math.isfinite(reward)
         v, w = env.velocity
@@ -131,7 +131,7 @@ def test_collision_ends_episode_with_penalty() -> None:
 def test_reaching_the_waypoint_ends_episode_with_bonus() -> None:
     env = open_world_env(start=(6.4, 6.4, 0.0), goal=(7.0, 6.4), velocity=(0.5, 0.0))
     for _ in range(10):
-        _, reward, terminated, truncated, info = env.step(action_for(0.5, 0.0))
+        _, reward, terminated, _truncated, info = env.step(action_for(0.5, 0.0))
         if terminated:
             break
     assert terminated and info["is_success"] and not info["collision"]

@@ -9,12 +9,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-
 from conftest import make_actor, write_model
+
 from sac_inference.env import EnvConfig
 from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder
 from sac_inference.observation import VECTOR_SIZE
-from sac_inference.policy import ModelLoadError, card_path_for, default_model_path, load_policy
+from sac_inference.policy import (
+    ModelLoadError,
+    card_path_for,
+    default_model_path,
+    load_policy,
+)
 
 LIMITS = EnvConfig().limits
 

@@ -7,7 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from sac_inference.observation import Costmap, PolarSpec, build_observation, goal_bin, goal_in_robot_frame
+from sac_inference.observation import (
+    Costmap,
+    PolarSpec,
+    build_observation,
+    goal_bin,
+    goal_in_robot_frame,
+)
 
 SPEC = PolarSpec()  # 48 angle bins of 7.5 deg, 30 range bins of 0.1 m, heading row 24
 

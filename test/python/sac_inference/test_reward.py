@@ -7,7 +7,14 @@ import math
 import numpy as np
 import pytest
 
-from sac_inference.reward import RewardParams, gaussian_kernel, progress_reward, proximity_penalty, signed_progress, step_reward
+from sac_inference.reward import (
+    RewardParams,
+    gaussian_kernel,
+    progress_reward,
+    proximity_penalty,
+    signed_progress,
+    step_reward,
+)
 
 
 def test_signed_progress_factor_one_when_improving_two_when_worsening() -> None:
