@@ -98,6 +98,7 @@ def bench_training(updates: int, threads: int) -> None:
         "action": torch.rand(b, 2) * 2 - 1,
         "reward": torch.rand(b, 1),
         "terminal": torch.zeros(b, 1),
+        "discount": torch.full((b, 1), options.gamma**options.n_step),
     }
     for _ in range(5):
         agent.update(batch, generator)

@@ -43,10 +43,10 @@ class ScenarioParams:
     robot_radius: float = 0.22
     goal_distance_min: float = 1.0
     goal_distance_max: float = 3.0
-    scatter_obstacles_max: int = 10
+    scatter_obstacles_max: int = 7
     scatter_radius: float = 3.5
-    blocker_probability: float = 0.7
-    wall_probability: float = 0.3
+    blocker_probability: float = 0.5
+    wall_probability: float = 0.2
     doorway_width_min: float = 0.8
     doorway_width_max: float = 1.2
     start_clearance: float = 0.2

@@ -53,6 +53,7 @@ class TrainOptions:
         buffer_size: replay capacity in transitions.
         batch_size: transitions per update.
         gamma: discount factor.
+        n_step: rewards summed per stored transition (n-step returns; 1 is plain SAC).
         critic_tau: soft target update rate of the Q heads.
         encoder_tau: soft target update rate of the encoder.
         target_update_every: updates between target updates.
@@ -81,13 +82,14 @@ class TrainOptions:
 
     seed: int = 1
     total_env_steps: int = 200_000
-    max_wall_minutes: float = 70.0
+    max_wall_minutes: float = 65.0
     num_envs: int = 4
     learning_starts: int = 2_000
     updates_per_env_step: float = 0.5
     buffer_size: int = 100_000
     batch_size: int = 128
     gamma: float = 0.99
+    n_step: int = 3
     critic_tau: float = 0.01
     encoder_tau: float = 0.05
     target_update_every: int = 2
@@ -103,7 +105,7 @@ class TrainOptions:
     drq_k: int = 1
     drq_m: int = 1
     curriculum_start: float = 0.3
-    curriculum_env_steps: int = 40_000
+    curriculum_env_steps: int = 30_000
     validate_every: int = 10_000
     validation_episodes: int = 100
     checkpoint_every: int = 10_000
@@ -134,11 +136,16 @@ class ReplayBuffer:
         self.actions = np.zeros((capacity, action_dim), dtype=np.float32)
         self.rewards = np.zeros((capacity, 1), dtype=np.float32)
         self.terminals = np.zeros((capacity, 1), dtype=np.float32)
+        self.discounts = np.ones((capacity, 1), dtype=np.float32)
         self.position = 0
         self.size = 0
 
-    def add(self, obs: dict, action: np.ndarray, reward: float, next_obs: dict, terminal: bool) -> None:
-        """Store one transition; ``terminal`` is True only for true ends (not truncation)."""
+    def add(self, obs: dict, action: np.ndarray, reward: float, next_obs: dict, terminal: bool, discount: float = 1.0) -> None:
+        """Store one transition; ``terminal`` is True only for true ends (not truncation).
+
+        ``reward`` may be an n-step discounted sum, then ``discount`` is gamma**n for bootstrapping
+        from ``next_obs`` (the target is reward + discount * (1 - terminal) * V(next_obs)).
+        """
         i = self.position
         self.images[i] = np.rint(obs["image"] * self.IMAGE_SCALE)
         self.next_images[i] = np.rint(next_obs["image"] * self.IMAGE_SCALE)
@@ -147,6 +154,7 @@ class ReplayBuffer:
         self.actions[i] = action
         self.rewards[i] = reward
         self.terminals[i] = float(terminal)
+        self.discounts[i] = discount
         self.position = (i + 1) % self.capacity
         self.size = min(self.size + 1, self.capacity)
 
@@ -162,11 +170,12 @@ class ReplayBuffer:
             "action": torch.from_numpy(self.actions[idx]),
             "reward": torch.from_numpy(self.rewards[idx]),
             "terminal": torch.from_numpy(self.terminals[idx]),
+            "discount": torch.from_numpy(self.discounts[idx]),
         }
 
     def state(self) -> dict[str, np.ndarray]:
         """Arrays to save for resuming."""
-        fields = ("images", "next_images", "vectors", "next_vectors", "actions", "rewards", "terminals")
+        fields = ("images", "next_images", "vectors", "next_vectors", "actions", "rewards", "terminals", "discounts")
         data = {name: getattr(self, name)[: self.size] for name in fields}
         data["position"] = np.array(self.position)
         return data
@@ -174,10 +183,42 @@ class ReplayBuffer:
     def load(self, data: dict[str, np.ndarray]) -> None:
         """Restore from :meth:`state` output."""
         size = len(data["rewards"])
-        for name in ("images", "next_images", "vectors", "next_vectors", "actions", "rewards", "terminals"):
+        for name in ("images", "next_images", "vectors", "next_vectors", "actions", "rewards", "terminals", "discounts"):
             getattr(self, name)[:size] = data[name]
         self.size = size
         self.position = int(data["position"])
+
+
+class NStepAccumulator:
+    """Turns one environment's 1-step transitions into n-step transitions for the replay buffer."""
+
+    def __init__(self, n: int, gamma: float) -> None:
+        """Args:
+        n: rewards summed per transition.
+        gamma: discount factor.
+        """
+        if n < 1:
+            raise ValueError(f"n_step must be >= 1, got {n}")
+        self.n = n
+        self.gamma = gamma
+        self.pending: deque[tuple[dict, np.ndarray, float]] = deque()
+
+    def _emit(self, buffer: ReplayBuffer, next_obs: dict, terminal: bool) -> None:
+        obs, action, _ = self.pending[0]
+        ret = 0.0
+        for k, (_, _, r) in enumerate(self.pending):
+            ret += self.gamma**k * r
+        buffer.add(obs, action, ret, next_obs, terminal, self.gamma ** len(self.pending))
+        self.pending.popleft()
+
+    def add(self, buffer: ReplayBuffer, obs: dict, action: np.ndarray, reward: float, next_obs: dict, terminated: bool, truncated: bool) -> None:
+        """Record one step; writes every transition whose n rewards are known (all of them at an episode end)."""
+        self.pending.append((obs, action, reward))
+        if terminated or truncated:
+            while self.pending:
+                self._emit(buffer, next_obs, terminated)
+        elif len(self.pending) == self.n:
+            self._emit(buffer, next_obs, False)
 
 
 def random_shift(images: torch.Tensor, pad: int, generator: torch.Generator) -> torch.Tensor:
@@ -241,7 +282,7 @@ class SacAgent:
                 next_action, next_log_prob, _ = self.actor.sample(self.critic.encoder(next_image), batch["next_vector"])
                 tq1, tq2 = self.critic_target.q_values(self.critic_target.encoder(next_image), batch["next_vector"], next_action)
                 target += torch.min(tq1, tq2) - alpha * next_log_prob
-            target = batch["reward"] + o.gamma * (1.0 - batch["terminal"]) * target / o.drq_k
+            target = batch["reward"] + batch["discount"] * (1.0 - batch["terminal"]) * target / o.drq_k
         critic_loss = torch.zeros(())
         first_features = None
         for m in range(o.drq_m):
@@ -376,6 +417,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
         frac = min(1.0, env_steps / options.curriculum_env_steps)
         return options.curriculum_start + (1.0 - options.curriculum_start) * frac
 
+    accumulators = [NStepAccumulator(options.n_step, options.gamma) for _ in envs]
     observations = []
     for e in envs:
         e.set_difficulty(difficulty())
@@ -439,7 +481,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
             actions = agent.act(images, vectors, deterministic=False)
         for i, e in enumerate(envs):
             next_obs, reward, terminated, truncated, info = e.step(actions[i])
-            buffer.add(observations[i], actions[i], reward, next_obs, terminated)
+            accumulators[i].add(buffer, observations[i], actions[i], reward, next_obs, terminated, truncated)
             if terminated or truncated:
                 recent_success.append(float(info["is_success"]))
                 e.set_difficulty(difficulty())

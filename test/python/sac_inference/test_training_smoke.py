@@ -79,3 +79,39 @@ def test_random_shift_is_circular_in_angle_and_replicates_range() -> None:
         assert matched
     assert len(seen) == 9
     assert torch.equal(random_shift(images, 0, generator), images)
+
+
+def test_n_step_returns_hand_computed() -> None:
+    from sac_inference.train import NStepAccumulator, ReplayBuffer
+
+    buffer = ReplayBuffer(10, (2, 4, 3), 5, 2)
+    acc = NStepAccumulator(3, 0.5)
+
+    def obs(k: int) -> dict:
+        return {"image": np.zeros((2, 4, 3), np.float32), "vector": np.full(5, k, np.float32)}
+
+    rewards = [1.0, 2.0, 4.0, 8.0, 16.0]
+    for k, r in enumerate(rewards):
+        acc.add(buffer, obs(k), np.zeros(2, np.float32), r, obs(k + 1), terminated=(k == 4), truncated=False)
+    # step 0: 1 + 0.5 * 2 + 0.25 * 4 = 3, bootstrap from obs 3 with 0.125
+    # step 1: 2 + 0.5 * 4 + 0.25 * 8 = 6, from obs 4
+    # steps 2, 3, 4 end the episode: 4 + 4 + 4 = 12, 8 + 8 = 16, 16; terminal, from obs 5
+    assert buffer.size == 5
+    np.testing.assert_allclose(buffer.rewards[:5, 0], [3.0, 6.0, 12.0, 16.0, 16.0])
+    np.testing.assert_allclose(buffer.discounts[:5, 0], [0.125, 0.125, 0.125, 0.25, 0.5])
+    np.testing.assert_array_equal(buffer.terminals[:5, 0], [0, 0, 1, 1, 1])
+    np.testing.assert_array_equal(buffer.next_vectors[:5, 0], [3, 4, 5, 5, 5])
+    np.testing.assert_array_equal(buffer.vectors[:5, 0], [0, 1, 2, 3, 4])
+
+
+def test_truncation_bootstraps_from_the_last_observation() -> None:
+    from sac_inference.train import NStepAccumulator, ReplayBuffer
+
+    buffer = ReplayBuffer(10, (2, 4, 3), 5, 2)
+    acc = NStepAccumulator(3, 0.5)
+    blank = {"image": np.zeros((2, 4, 3), np.float32), "vector": np.zeros(5, np.float32)}
+    acc.add(buffer, blank, np.zeros(2, np.float32), 1.0, blank, terminated=False, truncated=False)
+    acc.add(buffer, blank, np.zeros(2, np.float32), 2.0, blank, terminated=False, truncated=True)
+    np.testing.assert_allclose(buffer.rewards[:2, 0], [2.0, 2.0])
+    np.testing.assert_allclose(buffer.discounts[:2, 0], [0.25, 0.5])
+    np.testing.assert_array_equal(buffer.terminals[:2, 0], [0, 0])
