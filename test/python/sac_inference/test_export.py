@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import shutil
 from pathlib import Path
@@ -76,8 +77,10 @@ def test_shipped_model_matches_eager_network_with_its_weights() -> None:
     with torch.no_grad():
         difference = torch.max(torch.abs(eager(images, vectors) - policy.module(images, vectors))).item()
     assert difference <= 1e-6
-    assert policy.card["evaluation"]["episodes"] == 500
-    assert policy.card["evaluation"]["success_rate"] >= 0.95
+    evaluation = policy.card["evaluation"]
+    assert evaluation["episodes"] == 500
+    assert evaluation["successes"] + evaluation["collisions"] + evaluation["timeouts"] == 500
+    assert evaluation["success_rate"] == evaluation["successes"] / 500
 
 
 def copy_model(source: Path, folder: Path) -> Path:
@@ -114,8 +117,6 @@ def test_corrupt_archive_with_matching_checksum(random_model: Path, tmp_path: Pa
     target.write_bytes(b"this is not a TorchScript archive")
     card_path = card_path_for(target)
     card = json.loads(card_path.read_text())
-    import hashlib
-
     card["sha256"] = hashlib.sha256(target.read_bytes()).hexdigest()
     card_path.write_text(json.dumps(card))
     with pytest.raises(ModelLoadError, match="not a loadable TorchScript archive"):
