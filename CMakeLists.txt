@@ -46,6 +46,7 @@ catkin_python_setup()
 # ---------------------------------------------------------------------------------------------
 # Interfaces
 # ---------------------------------------------------------------------------------------------
+add_service_files(FILES SacCommand.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 generate_dynamic_reconfigure_options(cfg/DWAPlanner.cfg)
 
@@ -131,6 +132,7 @@ install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} 
 install(FILES hybrid_local_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES test/ros/test_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/ros)
 catkin_install_python(PROGRAMS scripts/check_dwa_reference scripts/nav_sim scripts/nav_sim_bridge
+  scripts/evaluate_sac scripts/sac_service_node
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------
@@ -158,6 +160,7 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest(test/ros/harness_unknown_plugin.test)
   add_rostest(test/ros/nav_sim_bridge.test)
+  add_rostest(test/ros/sac_service.test)
   if(HLP_USE_COMPAT)
     # These feed the local costmap raw-cost grids on a topic, which only the bundled
     # Costmap2DROS reads; the real one builds its grid from layer plugins.

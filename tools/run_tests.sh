@@ -19,12 +19,19 @@ grep -E '^\[(ROSUNIT|ROSTEST)|RESULT:|\[  (PASSED|FAILED)  \]|FAILURE|ERROR\]' "
 
 echo "[test] pytest"
 export HLP_SHARED_DIR="${HLP_SHARED_DIR:-$REPO/../shared}"
-(cd "$REPO" && python -m pytest -q -p no:cacheprovider test/python \
-  --junitxml="$RESULTS/hybrid_local_planner/pytest.xml")
-pytest_status=$?
-if [ "$pytest_status" -ne 0 ] && [ "$pytest_status" -ne 1 ]; then
-  echo "[test] pytest exited with status $pytest_status (collection error, interrupted, or no tests)"
-fi
+# One pytest process per package folder: rospy keeps one node and one master per process, and
+# several folders start their own roscore.
+pytest_status=0
+for dir in "$REPO"/test/python/*/; do
+  name="$(basename "$dir")"
+  (cd "$REPO" && python -m pytest -q -p no:cacheprovider "test/python/$name" \
+    --junitxml="$RESULTS/hybrid_local_planner/pytest-$name.xml")
+  status=$?
+  if [ "$status" -gt 1 ]; then
+    echo "[test] pytest on test/python/$name exited with status $status (collection error, interrupted, or no tests)"
+    [ "$status" -gt "$pytest_status" ] && pytest_status=$status
+  fi
+done
 
 echo "[test] summary"
 extra=()
