@@ -7,6 +7,9 @@ setup(
     **generate_distutils_setup(
         packages=["nav_sim", "nav_sim.planners", "nav_sim.scenarios", "sac_inference"],
         package_dir={"": "."},
-        package_data={"nav_sim.scenarios": ["*.yaml"]},
+        package_data={
+            "nav_sim.scenarios": ["*.yaml"],
+            "sac_inference": ["models/*.pt", "models/*.json", "models/*.md"],
+        },
     )
 )
