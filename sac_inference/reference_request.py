@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, InflationParams, inflate
+from sac_inference.observation import Costmap, build_observation
 from sac_inference.service_handler import CommandRequest
 
 
@@ -41,3 +42,17 @@ def reference_request() -> CommandRequest:
         current_linear_velocity=0.3,
         current_angular_velocity=0.0,
     )
+
+
+def reference_command(policy, request: CommandRequest | None = None) -> tuple[float, float]:
+    """The policy's (v, w) for a request on the reference costmap, computed in-process (no service)."""
+    request = request if request is not None else reference_request()
+    costmap = Costmap(reference_costmap(), request.costmap_resolution, request.costmap_origin_x, request.costmap_origin_y)
+    observation = build_observation(
+        costmap,
+        (request.robot_x, request.robot_y, request.robot_yaw),
+        (request.goal_x, request.goal_y),
+        (request.current_linear_velocity, request.current_angular_velocity),
+        policy.spec,
+    )
+    return policy.command(observation)

@@ -16,9 +16,8 @@ import rospy
 import rostest
 
 from sac_inference.generated_service import service_types
-from sac_inference.observation import Costmap, build_observation
 from sac_inference.policy import load_policy
-from sac_inference.reference_request import reference_costmap, reference_request
+from sac_inference.reference_request import reference_command, reference_request
 
 SacCommand, SacCommandRequest, _ = service_types()
 
@@ -43,15 +42,7 @@ class SacServiceTest(unittest.TestCase):
         request = reference_request()
         reply = self.call(to_ros(request))
         self.assertTrue(reply.success, reply.error_message)
-        costmap = Costmap(reference_costmap(), request.costmap_resolution, request.costmap_origin_x, request.costmap_origin_y)
-        observation = build_observation(
-            costmap,
-            (request.robot_x, request.robot_y, request.robot_yaw),
-            (request.goal_x, request.goal_y),
-            (request.current_linear_velocity, request.current_angular_velocity),
-            self.policy.spec,
-        )
-        v, w = self.policy.command(observation)
+        v, w = reference_command(self.policy, request)
         self.assertAlmostEqual(reply.linear_velocity, v, delta=1e-5)
         self.assertAlmostEqual(reply.angular_velocity, w, delta=1e-5)
         self.assertEqual(reply.model_id, self.policy.model_id)

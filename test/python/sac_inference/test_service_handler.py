@@ -9,9 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sac_inference.observation import Costmap, build_observation
 from sac_inference.policy import load_policy
-from sac_inference.reference_request import reference_costmap, reference_request
+from sac_inference.reference_request import reference_command, reference_request
 from sac_inference.service_handler import SacCommandHandler
 
 
@@ -20,25 +19,12 @@ def handler(random_model: Path) -> SacCommandHandler:
     return SacCommandHandler(load_policy(random_model))
 
 
-def in_process_command(handler: SacCommandHandler, request) -> tuple[float, float]:
-    """The policy's answer computed directly from the reference costmap array."""
-    costmap = Costmap(reference_costmap(), request.costmap_resolution, request.costmap_origin_x, request.costmap_origin_y)
-    observation = build_observation(
-        costmap,
-        (request.robot_x, request.robot_y, request.robot_yaw),
-        (request.goal_x, request.goal_y),
-        (request.current_linear_velocity, request.current_angular_velocity),
-        handler.policy.spec,
-    )
-    return handler.policy.command(observation)
-
-
 def test_valid_request_matches_in_process_policy(handler: SacCommandHandler) -> None:
     request = reference_request()
     reply = handler.compute(request)
     assert reply.success, reply.error_message
     assert reply.error_message == ""
-    v, w = in_process_command(handler, request)
+    v, w = reference_command(handler.policy, request)
     assert reply.linear_velocity == pytest.approx(v, abs=1e-6)
     assert reply.angular_velocity == pytest.approx(w, abs=1e-6)
     assert reply.model_id == handler.policy.model_id

@@ -10,9 +10,8 @@ from pathlib import Path
 import pytest
 
 from sac_inference.generated_service import service_types
-from sac_inference.observation import Costmap, build_observation
 from sac_inference.policy import load_policy
-from sac_inference.reference_request import reference_costmap, reference_request
+from sac_inference.reference_request import reference_command, reference_request
 from sac_inference.ros_loopback import ServiceLoopback
 
 pytestmark = pytest.mark.skipif(shutil.which("rosmaster") is None, reason="ROS 1 (rosmaster) not installed")
@@ -22,9 +21,7 @@ def test_round_trip_matches_in_process_policy_and_survives_bad_requests(random_m
     _, request_type, _ = service_types()
     policy = load_policy(random_model)
     request = reference_request()
-    costmap = Costmap(reference_costmap(), request.costmap_resolution, request.costmap_origin_x, request.costmap_origin_y)
-    observation = build_observation(costmap, (request.robot_x, request.robot_y, request.robot_yaw), (request.goal_x, request.goal_y), (request.current_linear_velocity, request.current_angular_velocity), policy.spec)
-    expected_v, expected_w = policy.command(observation)
+    expected_v, expected_w = reference_command(policy, request)
     with ServiceLoopback(random_model) as loopback:
         call = loopback.proxy()
         reply = call(request_type(**vars(request)))
