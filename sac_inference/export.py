@@ -25,7 +25,7 @@ import torch
 
 from sac_inference.env import EnvConfig
 from sac_inference.evaluation import Purpose, evaluate
-from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder
+from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder, encoder_channels_of
 from sac_inference.observation import OBSERVATION_VERSION, VECTOR_SIZE
 from sac_inference.policy import (
     VERSION_EXTRA_FILE,
@@ -40,7 +40,7 @@ def actor_from_checkpoint(actor_file: str | Path, env_config: EnvConfig | None =
     env_config = env_config or EnvConfig()
     saved = torch.load(actor_file, map_location="cpu", weights_only=False)
     options = saved["options"]
-    encoder = PolarEncoder(env_config.polar.image_shape, feature_dim=options["feature_dim"])
+    encoder = PolarEncoder(env_config.polar.image_shape, channels=encoder_channels_of(options), feature_dim=options["feature_dim"])
     encoder.load_state_dict(saved["encoder"])
     head = ActorHead(options["feature_dim"], VECTOR_SIZE, 2, options["hidden"])
     head.load_state_dict(saved["actor"])

@@ -9,6 +9,10 @@ from torch import nn
 
 LOG_STD_MIN = -5.0
 LOG_STD_MAX = 2.0
+ENCODER_CHANNELS = (8, 16, 32)
+"""Output channels of the encoder's convolutions in models trained by this version."""
+LEGACY_ENCODER_CHANNELS = (16, 32, 32)
+"""Encoder channels of models whose training options do not record them."""
 
 
 class PolarEncoder(nn.Module):
@@ -18,7 +22,7 @@ class PolarEncoder(nn.Module):
     axis (columns) is zero-padded.
     """
 
-    def __init__(self, image_shape: tuple[int, int, int], channels: tuple[int, ...] = (16, 32, 32), feature_dim: int = 64) -> None:
+    def __init__(self, image_shape: tuple[int, int, int], channels: tuple[int, ...] = ENCODER_CHANNELS, feature_dim: int = 64) -> None:
         """Args:
         image_shape: (channels, angle bins, range bins) of the input image.
         channels: output channels of each stride-2 3x3 convolution.
@@ -47,6 +51,11 @@ class PolarEncoder(nn.Module):
     def forward(self, image: torch.Tensor) -> torch.Tensor:
         """(B, C, A, R) image -> (B, feature_dim) features in [-1, 1]."""
         return torch.tanh(self.norm(self.linear(self._conv_features(image))))
+
+
+def encoder_channels_of(options: dict) -> tuple[int, ...]:
+    """Encoder channels recorded in a model's training options (older models: LEGACY_ENCODER_CHANNELS)."""
+    return tuple(int(c) for c in options.get("encoder_channels", LEGACY_ENCODER_CHANNELS))
 
 
 def mlp(in_dim: int, hidden: int, out_dim: int) -> nn.Sequential:
@@ -88,16 +97,25 @@ class ActorHead(nn.Module):
 class TwinCritic(nn.Module):
     """Encoder plus two Q heads; in DrQ the encoder is trained by the critic loss only."""
 
-    def __init__(self, image_shape: tuple[int, int, int], vector_dim: int, action_dim: int, hidden: int = 256, feature_dim: int = 64) -> None:
+    def __init__(
+        self,
+        image_shape: tuple[int, int, int],
+        vector_dim: int,
+        action_dim: int,
+        hidden: int = 256,
+        feature_dim: int = 64,
+        encoder_channels: tuple[int, ...] = ENCODER_CHANNELS,
+    ) -> None:
         """Args:
         image_shape: (channels, angle bins, range bins) of the image.
         vector_dim: size of the observation vector.
         action_dim: number of action components.
         hidden: width of the hidden layers.
         feature_dim: size of the encoder features.
+        encoder_channels: output channels of the encoder's convolutions.
         """
         super().__init__()
-        self.encoder = PolarEncoder(image_shape, feature_dim=feature_dim)
+        self.encoder = PolarEncoder(image_shape, channels=tuple(encoder_channels), feature_dim=feature_dim)
         self.q1 = mlp(feature_dim + vector_dim + action_dim, hidden, 1)
         self.q2 = mlp(feature_dim + vector_dim + action_dim, hidden, 1)
 

@@ -35,7 +35,7 @@ from tqdm import tqdm
 
 from sac_inference.env import EnvConfig, SacPlannerEnv
 from sac_inference.evaluation import Purpose, evaluate, reset_episode
-from sac_inference.networks import ActorHead, DeterministicActor, TwinCritic
+from sac_inference.networks import ENCODER_CHANNELS, ActorHead, DeterministicActor, TwinCritic
 from sac_inference.observation import VECTOR_SIZE
 
 
@@ -65,6 +65,7 @@ class TrainOptions:
         target_entropy: target policy entropy (None: minus the action dimension).
         hidden: width of the MLP hidden layers.
         feature_dim: size of the encoder output.
+        encoder_channels: output channels of the encoder's stride-2 convolutions (flag: comma-separated, ``8,16,32``).
         augment_pad: random shift amplitude in bins (0 disables augmentation).
         drq_k: augmented next observations averaged in the Q target.
         drq_m: augmented observations in the critic loss.
@@ -81,12 +82,12 @@ class TrainOptions:
     """
 
     seed: int = 1
-    total_env_steps: int = 200_000
-    max_wall_minutes: float = 65.0
+    total_env_steps: int = 1_000_000
+    max_wall_minutes: float = 88.0
     num_envs: int = 4
     learning_starts: int = 2_000
     updates_per_env_step: float = 0.5
-    buffer_size: int = 100_000
+    buffer_size: int = 200_000
     batch_size: int = 128
     gamma: float = 0.99
     n_step: int = 3
@@ -101,14 +102,15 @@ class TrainOptions:
     target_entropy: float | None = None
     hidden: int = 256
     feature_dim: int = 64
+    encoder_channels: tuple[int, ...] = ENCODER_CHANNELS
     augment_pad: int = 1
     drq_k: int = 1
     drq_m: int = 1
     curriculum_start: float = 0.3
     curriculum_env_steps: int = 30_000
-    validate_every: int = 10_000
-    validation_episodes: int = 100
-    checkpoint_every: int = 10_000
+    validate_every: int = 20_000
+    validation_episodes: int = 200
+    checkpoint_every: int = 50_000
     log_every: int = 2_000
     torch_threads: int = 2
     output_dir: str = "results/sac"
@@ -247,7 +249,7 @@ class SacAgent:
         action_dim: action length.
         """
         self.options = options
-        self.critic = TwinCritic(image_shape, VECTOR_SIZE, action_dim, options.hidden, options.feature_dim)
+        self.critic = TwinCritic(image_shape, VECTOR_SIZE, action_dim, options.hidden, options.feature_dim, options.encoder_channels)
         self.critic_target = copy.deepcopy(self.critic)
         for p in self.critic_target.parameters():
             p.requires_grad_(False)
@@ -543,13 +545,26 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     return summary
 
 
+def parse_channels(text: str) -> tuple[int, ...]:
+    """``"8,16,32"`` -> (8, 16, 32); every entry must be a positive integer."""
+    try:
+        channels = tuple(int(part) for part in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated positive integers, got {text!r}") from None
+    if not channels or min(channels) < 1:
+        raise argparse.ArgumentTypeError(f"expected comma-separated positive integers, got {text!r}")
+    return channels
+
+
 def parse_options(argv: list[str] | None = None) -> tuple[TrainOptions, bool]:
     """Command-line flags, one per TrainOptions field (``--total-env-steps 1000``), plus ``--resume``."""
     parser = argparse.ArgumentParser(description="Train SACPlanner with SAC + DrQ/RAD in the dummy environment.")
     for f in dataclasses.fields(TrainOptions):
         flag = "--" + f.name.replace("_", "-")
         default = f.default
-        if isinstance(default, bool):
+        if isinstance(default, tuple):
+            parser.add_argument(flag, type=parse_channels, default=default, help=f"(default {','.join(map(str, default))})")
+        elif isinstance(default, bool):
             parser.add_argument(flag, type=lambda s: s.lower() in ("1", "true", "yes"), default=default, help=f"(default {default})")
         elif default is None:
             parser.add_argument(flag, type=float, default=None, help="(default: minus the action dimension)")

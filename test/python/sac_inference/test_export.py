@@ -13,7 +13,7 @@ import torch
 from conftest import make_actor, write_model
 
 from sac_inference.env import EnvConfig
-from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder
+from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder, encoder_channels_of
 from sac_inference.observation import VECTOR_SIZE
 from sac_inference.policy import (
     ModelLoadError,
@@ -68,7 +68,7 @@ def test_rescaling_lives_inside_the_module(tmp_path: Path) -> None:
 def test_shipped_model_matches_eager_network_with_its_weights() -> None:
     policy = load_policy()
     options = policy.card["training_options"]
-    encoder = PolarEncoder(policy.spec.image_shape, feature_dim=options["feature_dim"])
+    encoder = PolarEncoder(policy.spec.image_shape, channels=encoder_channels_of(options), feature_dim=options["feature_dim"])
     head = ActorHead(options["feature_dim"], VECTOR_SIZE, 2, options["hidden"])
     eager = DeterministicActor(encoder, head, torch.zeros(2), torch.zeros(2))
     eager.load_state_dict(policy.module.state_dict())
