@@ -10,6 +10,12 @@ scene by whole bins), the range axis by replicating the edge bins.
 Outputs, in ``output_dir``: ``log.jsonl`` (one JSON record per log interval and validation),
 ``checkpoint.pt`` (+ ``replay.npz``) for ``--resume``, ``best_actor.pt`` (the actor with the
 highest validation success so far) and ``final_actor.pt``.
+
+CPU threads: torch's OpenMP workers busy-wait between operations. On a dedicated 2-core
+machine that is twice as fast as ``OMP_WAIT_POLICY=PASSIVE`` (measured 42 vs 21 updates/s);
+when other work shares the cores, the spinning workers stall each other (measured 1.5
+updates/s), and ``OMP_WAIT_POLICY=PASSIVE`` in the environment, or ``--torch-threads 1``,
+is the faster choice.
 """
 
 from __future__ import annotations
@@ -19,14 +25,10 @@ import copy
 import dataclasses
 import json
 import math
-import os
 import time
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
-
-# On a shared CPU, spinning OpenMP workers stall each other: measured 1.5 vs 10 updates/s with 2 threads.
-os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 import numpy as np
 import torch
