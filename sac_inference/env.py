@@ -5,6 +5,9 @@ The robot is a disc with unicycle kinematics and acceleration limits, commanded 
 ``control_period`` seconds. The action is (v, w) normalised to [-1, 1]^2 and mapped linearly
 onto the configured velocity limits. The observation is the polar image of the inflated
 costmap plus the goal/velocity vector (observation.py); the reward is the seed's (reward.py).
+Moving discs, when the scenario has them, advance every integration substep, count as
+collisions on contact, and are drawn (inflated) into the costmap and the occupancy grid of
+the reward at every step.
 """
 
 from __future__ import annotations
@@ -17,6 +20,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, InflationParams, inflate
 from sac_inference.observation import (
     VECTOR_LIMIT,
     VECTOR_SIZE,
@@ -105,6 +109,8 @@ class SacPlannerEnv(gym.Env):
         self.difficulty = difficulty
         self.generator = ScenarioGenerator(self.config.scenario)
         self._kernel = gaussian_kernel(self.config.reward, self.config.scenario.resolution)
+        p = self.config.scenario
+        self._inflation = InflationParams(p.robot_radius, p.inflation_radius, p.cost_scaling_factor)
         self._scale = self.config.limits.action_scale()
         self._bias = self.config.limits.action_bias()
         spec = self.config.polar
@@ -118,6 +124,9 @@ class SacPlannerEnv(gym.Env):
         self.scenario: Scenario | None = None
         self._costmap: Costmap | None = None
         self._occupancy: np.ndarray | None = None
+        self._static_occupancy: np.ndarray | None = None
+        self.movers = np.zeros((0, 5))
+        """Moving discs now, one row (x, y, vx, vy, radius) each."""
         self.pose = np.zeros(3)
         self.velocity = np.zeros(2)
         self.steps = 0
@@ -159,13 +168,42 @@ class SacPlannerEnv(gym.Env):
     def load_scenario(self, scenario: Scenario, velocity: tuple[float, float] = (0.0, 0.0)) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         """Start an episode on a given scenario with the robot moving at ``velocity`` (v, w); returns like reset()."""
         self.scenario = scenario
-        self._costmap = Costmap(scenario.costs, scenario.resolution, 0.0, 0.0)
-        self._occupancy = scenario.lethal.astype(np.float32)
+        self._static_occupancy = scenario.lethal.astype(np.float32)
+        self.movers = np.array([[m.x, m.y, m.vx, m.vy, m.radius] for m in scenario.movers], dtype=np.float64).reshape(-1, 5)
+        self._draw_movers()
         self.pose = np.array(scenario.start, dtype=np.float64)
         self.velocity = np.array(velocity, dtype=np.float64)
         self.steps = 0
         distance, bearing = self._goal_polar()
         return self._observation(), {"distance": distance, "bearing": bearing}
+
+    def _draw_movers(self) -> None:
+        """Costmap and reward occupancy: the scenario's static grids with the moving discs drawn in."""
+        scenario = self.scenario
+        if len(self.movers) == 0:
+            self._costmap = Costmap(scenario.costs, scenario.resolution, 0.0, 0.0)
+            self._occupancy = self._static_occupancy
+            return
+        costs = scenario.costs.copy()
+        occupancy = self._static_occupancy.copy()
+        res = scenario.resolution
+        height, width = costs.shape
+        for x, y, _, _, radius in self.movers:
+            margin = radius + self._inflation.inflation_radius + 2 * res
+            x0, x1 = max(0, math.floor((x - margin) / res)), min(width, math.ceil((x + margin) / res))
+            y0, y1 = max(0, math.floor((y - margin) / res)), min(height, math.ceil((y + margin) / res))
+            if x0 >= x1 or y0 >= y1:
+                continue
+            cx = (np.arange(x0, x1) + 0.5) * res
+            cy = (np.arange(y0, y1) + 0.5) * res
+            disc = (cx[None, :] - x) ** 2 + (cy[:, None] - y) ** 2 <= radius**2
+            raw = np.where(disc, LETHAL_OBSTACLE, FREE_SPACE).astype(np.uint8)
+            window = (slice(y0, y1), slice(x0, x1))
+            # Inflating a union of obstacles gives the cell-wise maximum of their inflations.
+            np.maximum(costs[window], inflate(raw, res, self._inflation), out=costs[window])
+            occupancy[window][disc] = 1.0
+        self._costmap = Costmap(costs, res, 0.0, 0.0)
+        self._occupancy = occupancy
 
     def _apply_limits(self, command: np.ndarray) -> np.ndarray:
         lim = self.config.limits
@@ -177,7 +215,7 @@ class SacPlannerEnv(gym.Env):
         return np.array([v, w])
 
     def _integrate(self) -> bool:
-        """Advance the pose over one control period; True if the robot disc touched an obstacle."""
+        """Advance the pose (and the moving discs) over one control period; True if the robot disc touched an obstacle."""
         sub_dt = self.config.control_period / self.config.integration_substeps
         v, w = self.velocity
         radius = self.config.scenario.robot_radius
@@ -190,7 +228,11 @@ class SacPlannerEnv(gym.Env):
                 x += v * sub_dt * math.cos(yaw)
                 y += v * sub_dt * math.sin(yaw)
             yaw = math.atan2(math.sin(yaw + w * sub_dt), math.cos(yaw + w * sub_dt))
-            if self._clearance_at(x, y) < radius:
+            hit_mover = False
+            if len(self.movers):
+                self.movers[:, 0:2] += self.movers[:, 2:4] * sub_dt
+                hit_mover = bool(np.any(np.hypot(self.movers[:, 0] - x, self.movers[:, 1] - y) < radius + self.movers[:, 4]))
+            if hit_mover or self._clearance_at(x, y) < radius:
                 self.pose = np.array([x, y, yaw])
                 return True
         self.pose = np.array([x, y, yaw])
@@ -206,6 +248,8 @@ class SacPlannerEnv(gym.Env):
         d_old, bearing_old = self._goal_polar()
         self.velocity = self._apply_limits(self.command_from_action(action))
         collided = self._integrate()
+        if len(self.movers):
+            self._draw_movers()
         self.steps += 1
         d_new, bearing_new = self._goal_polar()
         reached = not collided and d_new <= self.config.goal_tolerance

@@ -7,18 +7,21 @@ Usage::
 Runs ``--episodes`` episodes of the evaluation stream for ``--seed`` (never used in training,
 for any seed) at full obstacle difficulty with the deterministic policy, prints the outcome
 counts and, as the last line, ``success_rate: X``. Exit status 2 when the model cannot be loaded.
+``--moving-obstacles N`` adds up to N moving discs per episode (a different episode stream,
+for measuring how the policy copes with dynamics).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 import time
 from pathlib import Path
 
 import torch
 
-from sac_inference.env import EnvConfig
+from sac_inference.env import EnvConfig, SacPlannerEnv
 from sac_inference.evaluation import Purpose, evaluate
 from sac_inference.policy import ModelLoadError, default_model_path, load_policy
 
@@ -30,23 +33,27 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--episodes", type=int, default=500, help="number of episodes (default 500)")
     parser.add_argument("--seed", type=int, default=0, help="evaluation seed, any integer >= 0 (default 0)")
     parser.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
+    parser.add_argument("--moving-obstacles", type=int, default=0, help="up to this many moving discs per episode (default 0)")
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error(f"--episodes must be >= 1, got {args.episodes}")
     if args.seed < 0:
         parser.error(f"--seed must be >= 0, got {args.seed}")
+    if args.moving_obstacles < 0:
+        parser.error(f"--moving-obstacles must be >= 0, got {args.moving_obstacles}")
     torch.set_num_threads(args.threads)
     try:
         policy = load_policy(args.model)
     except ModelLoadError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
-    limits = EnvConfig().limits
-    scale, bias = limits.action_scale(), limits.action_bias()
+    config = EnvConfig()
+    config = dataclasses.replace(config, scenario=dataclasses.replace(config.scenario, moving_obstacles_max=args.moving_obstacles))
+    scale, bias = config.limits.action_scale(), config.limits.action_bias()
     started = time.monotonic()
-    result = evaluate(lambda im, ve: (policy.commands(im, ve) - bias) / scale, args.episodes, args.seed, Purpose.EVALUATION)
+    result = evaluate(lambda im, ve: (policy.commands(im, ve) - bias) / scale, args.episodes, args.seed, Purpose.EVALUATION, env=SacPlannerEnv(config))
     print(f"model: {policy.model_id}")
-    print(f"episodes: {result.episodes} seed: {args.seed} successes: {result.successes} collisions: {result.collisions} timeouts: {result.timeouts}")
+    print(f"episodes: {result.episodes} seed: {args.seed} moving_obstacles: {args.moving_obstacles} successes: {result.successes} collisions: {result.collisions} timeouts: {result.timeouts}")
     print(f"mean_steps_of_successes: {result.mean_steps:.1f} wall_s: {time.monotonic() - started:.1f}")
     print(f"success_rate: {result.success_rate}")
     return 0

@@ -1,8 +1,14 @@
-"""Synthetic obstacle maps for the training environment: boxes, discs, walls with doorways.
+"""Synthetic obstacle maps for the training environment: boxes, discs, walls with doorways,
+and optionally moving discs.
 
 A scenario is a square world grid with a robot start pose and a goal waypoint 1-3 m away.
-Every scenario is solvable: the start and goal keep a clearance from obstacles and lie in the
-same connected region of the space the robot disc can occupy.
+Every scenario is solvable among its static obstacles: the start and goal keep a clearance
+from them and lie in the same connected region of the space the robot disc can occupy.
+
+Moving discs (off by default, ``moving_obstacles_max``) stand for people and other robots:
+each moves in a straight line at constant velocity, timed to cross the start-goal line, and
+passes through static obstacles. They are not part of the static grids; the environment
+draws them into the costmap at every step.
 """
 
 from __future__ import annotations
@@ -36,6 +42,13 @@ class ScenarioParams:
         goal_clearance: free distance (m) kept around the goal beyond the robot radius.
         inflation_radius: costmap inflation radius (m).
         cost_scaling_factor: costmap inflation decay (1/m).
+        moving_obstacles_max: moving discs per scenario at difficulty 1 (the count is drawn up to this); 0 disables them.
+        moving_speed_min: slowest moving disc (m/s).
+        moving_speed_max: fastest moving disc (m/s).
+        moving_radius_min: smallest moving disc radius (m).
+        moving_radius_max: largest moving disc radius (m).
+        moving_crossing_time_max: latest time (s) at which a moving disc crosses the start-goal line.
+        moving_start_clearance: free distance (m) kept between a moving disc's initial edge and the robot's.
     """
 
     world_size: float = 12.8
@@ -53,6 +66,32 @@ class ScenarioParams:
     goal_clearance: float = 0.1
     inflation_radius: float = 0.55
     cost_scaling_factor: float = 10.0
+    moving_obstacles_max: int = 0
+    moving_speed_min: float = 0.2
+    moving_speed_max: float = 0.8
+    moving_radius_min: float = 0.15
+    moving_radius_max: float = 0.3
+    moving_crossing_time_max: float = 6.0
+    moving_start_clearance: float = 0.5
+
+
+@dataclass(frozen=True)
+class MovingDisc:
+    """A disc obstacle moving at constant velocity, at time 0 of its episode.
+
+    Attributes:
+        x: initial centre x (m).
+        y: initial centre y (m).
+        vx: velocity along x (m/s).
+        vy: velocity along y (m/s).
+        radius: disc radius (m).
+    """
+
+    x: float
+    y: float
+    vx: float
+    vy: float
+    radius: float
 
 
 @dataclass
@@ -66,6 +105,7 @@ class Scenario:
         resolution: cell size (m); the grid origin is (0, 0).
         start: (x, y, yaw) of the robot.
         goal: (x, y) of the waypoint.
+        movers: moving discs (not in the grids above).
     """
 
     lethal: np.ndarray
@@ -74,6 +114,7 @@ class Scenario:
     resolution: float
     start: tuple[float, float, float]
     goal: tuple[float, float]
+    movers: tuple[MovingDisc, ...] = ()
 
 
 class ScenarioGenerator:
@@ -190,24 +231,52 @@ class ScenarioGenerator:
             lethal = self._layout(rng, difficulty, (sx, sy), (gx, gy))
             clearance = self._clearance(lethal)
             if self._solvable(clearance, (sx, sy), (gx, gy)):
-                return self._finish(lethal, clearance, (sx, sy, yaw), (gx, gy))
+                movers = self._movers(rng, difficulty, (sx, sy), (gx, gy)) if p.moving_obstacles_max > 0 else ()
+                return self._finish(lethal, clearance, (sx, sy, yaw), (gx, gy), movers)
         lethal = np.zeros((self.cells, self.cells), dtype=bool)
         return self._finish(lethal, self._clearance(lethal), (sx, sy, yaw), (gx, gy))
+
+    def _movers(self, rng: np.random.Generator, difficulty: float, start: tuple[float, float], goal: tuple[float, float]) -> tuple[MovingDisc, ...]:
+        """Discs timed to cross the start-goal line; a draw that would start too near the robot is dropped."""
+        p = self.params
+        sx, sy = start
+        gx, gy = goal
+        heading = math.atan2(gy - sy, gx - sx)
+        length = math.hypot(gx - sx, gy - sy)
+        movers = []
+        for _ in range(int(rng.integers(0, round(p.moving_obstacles_max * difficulty) + 1))):
+            along = rng.uniform(0.2, 1.0) * length
+            cross_x = sx + along * math.cos(heading)
+            cross_y = sy + along * math.sin(heading)
+            # Mostly across the line, sometimes head-on.
+            direction = heading + math.pi if rng.random() < 0.25 else heading + rng.choice([-1.0, 1.0]) * rng.uniform(math.pi / 4, 3 * math.pi / 4)
+            speed = rng.uniform(p.moving_speed_min, p.moving_speed_max)
+            radius = rng.uniform(p.moving_radius_min, p.moving_radius_max)
+            crossing_time = rng.uniform(0.5, p.moving_crossing_time_max)
+            vx, vy = speed * math.cos(direction), speed * math.sin(direction)
+            x0, y0 = cross_x - vx * crossing_time, cross_y - vy * crossing_time
+            if math.hypot(x0 - sx, y0 - sy) >= radius + p.robot_radius + p.moving_start_clearance:
+                movers.append(MovingDisc(x0, y0, vx, vy, radius))
+        return tuple(movers)
 
     def _clearance(self, lethal: np.ndarray) -> np.ndarray:
         if not lethal.any():
             return np.full(lethal.shape, np.inf)
         return ndimage.distance_transform_edt(~lethal) * self.params.resolution
 
-    def from_obstacles(self, lethal: np.ndarray, start: tuple[float, float, float], goal: tuple[float, float]) -> Scenario:
+    def from_obstacles(
+        self, lethal: np.ndarray, start: tuple[float, float, float], goal: tuple[float, float], movers: tuple[MovingDisc, ...] = ()
+    ) -> Scenario:
         """Scenario on a given obstacle grid (bool [my, mx], this generator's size), without solvability checks."""
         lethal = np.asarray(lethal, dtype=bool)
         if lethal.shape != (self.cells, self.cells):
             raise ValueError(f"obstacle grid must be {self.cells} x {self.cells}, got {lethal.shape}")
-        return self._finish(lethal, self._clearance(lethal), start, goal)
+        return self._finish(lethal, self._clearance(lethal), start, goal, tuple(movers))
 
-    def _finish(self, lethal: np.ndarray, clearance: np.ndarray, start: tuple[float, float, float], goal: tuple[float, float]) -> Scenario:
+    def _finish(
+        self, lethal: np.ndarray, clearance: np.ndarray, start: tuple[float, float, float], goal: tuple[float, float], movers: tuple[MovingDisc, ...] = ()
+    ) -> Scenario:
         p = self.params
         raw = np.where(lethal, LETHAL_OBSTACLE, FREE_SPACE).astype(np.uint8)
         costs = inflate(raw, p.resolution, InflationParams(p.robot_radius, p.inflation_radius, p.cost_scaling_factor))
-        return Scenario(lethal=lethal, costs=costs, clearance=clearance, resolution=p.resolution, start=start, goal=goal)
+        return Scenario(lethal=lethal, costs=costs, clearance=clearance, resolution=p.resolution, start=start, goal=goal, movers=movers)

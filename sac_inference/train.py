@@ -71,6 +71,7 @@ class TrainOptions:
         augment_pad: random shift amplitude in bins (0 disables augmentation).
         drq_k: augmented next observations averaged in the Q target.
         drq_m: augmented observations in the critic loss.
+        moving_obstacles_max: moving discs per training scenario at full difficulty (0: static worlds only; see scenario.py).
         curriculum_start: obstacle difficulty at the start of training.
         curriculum_env_steps: env steps over which difficulty rises linearly to 1.
         validate_every: env steps between validation runs.
@@ -108,6 +109,7 @@ class TrainOptions:
     augment_pad: int = 1
     drq_k: int = 1
     drq_m: int = 1
+    moving_obstacles_max: int = 0
     curriculum_start: float = 0.3
     curriculum_env_steps: int = 30_000
     validate_every: int = 20_000
@@ -377,13 +379,22 @@ def save_actor(agent: SacAgent, env_config: EnvConfig, path: Path, extra: dict) 
     )
 
 
+def training_env_config(options: TrainOptions, env_config: EnvConfig | None = None) -> EnvConfig:
+    """The environment configuration a run trains in: ``env_config`` (default EnvConfig()) with the options' moving discs."""
+    env_config = env_config or EnvConfig()
+    if options.moving_obstacles_max > 0:
+        scenario = dataclasses.replace(env_config.scenario, moving_obstacles_max=options.moving_obstacles_max)
+        env_config = dataclasses.replace(env_config, scenario=scenario)
+    return env_config
+
+
 def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | None = None) -> dict:
     """Run (or resume) training; returns a summary with the best validation success and timings."""
     out = Path(options.output_dir)
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(options.torch_threads)
     torch.manual_seed(options.seed)
-    env_config = env_config or EnvConfig()
+    env_config = training_env_config(options, env_config)
     envs = [SacPlannerEnv(env_config, difficulty=options.curriculum_start) for _ in range(options.num_envs)]
     image_shape = env_config.polar.image_shape
     agent = SacAgent(options, image_shape)

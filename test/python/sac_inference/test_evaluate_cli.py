@@ -22,6 +22,14 @@ def test_prints_success_rate_last_for_any_seed(random_model: Path, capsys: pytes
     assert "episodes: 3 seed: 987654" in lines[-3]
 
 
+def test_moving_obstacles_flag_is_reported_and_checked(random_model: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["--model", str(random_model), "--episodes", "2", "--seed", "1", "--moving-obstacles", "3"]) == 0
+    assert "moving_obstacles: 3" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        main(["--model", str(random_model), "--episodes", "2", "--moving-obstacles", "-1"])
+    assert "--moving-obstacles must be >= 0" in capsys.readouterr().err
+
+
 def test_evaluation_is_reproducible_and_seed_dependent() -> None:
     # A policy that drives straight at full speed: the outcome depends only on the episodes drawn.
     def straight(images, vectors):

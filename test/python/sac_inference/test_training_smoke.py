@@ -2,15 +2,27 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 from pathlib import Path
 
 import numpy as np
+import pytest
 import torch
 
+from sac_inference.env import EnvConfig
 from sac_inference.export import actor_from_checkpoint
-from sac_inference.train import TrainOptions, parse_options, random_shift, train
+from sac_inference.networks import LEGACY_ENCODER_CHANNELS, encoder_channels_of
+from sac_inference.train import (
+    SacAgent,
+    TrainOptions,
+    parse_channels,
+    parse_options,
+    random_shift,
+    train,
+    training_env_config,
+)
 
 
 def smoke_options(output_dir: Path, total: int) -> TrainOptions:
@@ -58,6 +70,35 @@ def test_parse_options_maps_flags_to_fields() -> None:
     options, resume = parse_options(["--total-env-steps", "1234", "--augment-pad", "0", "--progress", "false", "--resume"])
     assert options.total_env_steps == 1234 and options.augment_pad == 0 and options.progress is False
     assert resume
+
+
+def test_encoder_channels_flag_builds_that_encoder() -> None:
+    options, _ = parse_options(["--encoder-channels", "4,8"])
+    assert options.encoder_channels == (4, 8)
+    convs = SacAgent(options, (2, 48, 30)).critic.encoder.convs
+    assert [conv.out_channels for conv in convs] == [4, 8]
+    for bad in ("", "8,x", "8,0", "-1"):
+        with pytest.raises(argparse.ArgumentTypeError, match="comma-separated positive integers"):
+            parse_channels(bad)
+
+
+def test_models_without_recorded_channels_use_the_legacy_encoder() -> None:
+    assert encoder_channels_of({"feature_dim": 64}) == LEGACY_ENCODER_CHANNELS
+    assert encoder_channels_of({"encoder_channels": [8, 16, 32]}) == (8, 16, 32)
+
+
+def test_moving_obstacles_option_reaches_the_training_environment() -> None:
+    assert training_env_config(TrainOptions()).scenario.moving_obstacles_max == 0
+    config = training_env_config(TrainOptions(moving_obstacles_max=2), EnvConfig(control_period=0.1))
+    assert config.scenario.moving_obstacles_max == 2
+    assert config.control_period == 0.1
+
+
+def test_training_with_moving_obstacles_runs(tmp_path: Path) -> None:
+    options = smoke_options(tmp_path, 120)
+    options.moving_obstacles_max = 2
+    summary = train(options)
+    assert summary["env_steps"] == 120 and summary["updates"] == 11
 
 
 def test_random_shift_is_circular_in_angle_and_replicates_range() -> None:

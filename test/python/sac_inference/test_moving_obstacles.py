@@ -1,0 +1,129 @@
+"""Moving discs in the training environment: generation, motion, costmap drawing, collisions, reward."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+from sac_inference.env import EnvConfig, SacPlannerEnv
+from sac_inference.scenario import MovingDisc, ScenarioGenerator
+
+DEFAULT = EnvConfig()
+MOVING = dataclasses.replace(DEFAULT, scenario=dataclasses.replace(DEFAULT.scenario, moving_obstacles_max=3))
+RES = DEFAULT.scenario.resolution
+LIMITS = DEFAULT.limits
+STOP = ((np.zeros(2, dtype=np.float32) - LIMITS.action_bias()) / LIMITS.action_scale()).astype(np.float32)
+
+
+def env_with(movers: tuple[MovingDisc, ...], start=(6.4, 6.4, 0.0), goal=(9.0, 6.4)) -> SacPlannerEnv:
+    """Env on an obstacle-free world with the given moving discs."""
+    env = SacPlannerEnv(MOVING)
+    cells = env.generator.cells
+    env.load_scenario(env.generator.from_obstacles(np.zeros((cells, cells), dtype=bool), start, goal, movers))
+    return env
+
+
+def cost_at(env: SacPlannerEnv, x: float, y: float) -> int:
+    return int(env._costmap.costs[math.floor(y / RES), math.floor(x / RES)])
+
+
+def rasterised_disc(cells: int, x: float, y: float, radius: float) -> np.ndarray:
+    centres = (np.arange(cells) + 0.5) * RES
+    return (centres[None, :] - x) ** 2 + (centres[:, None] - y) ** 2 <= radius**2
+
+
+def test_default_scenarios_have_no_moving_discs_and_keep_a_static_costmap() -> None:
+    env = SacPlannerEnv(DEFAULT)
+    env.reset(seed=3)
+    assert env.scenario.movers == ()
+    for _ in range(3):
+        env.step(np.array([0.2, 0.3], dtype=np.float32))
+    assert env._costmap.costs is env.scenario.costs
+
+
+def test_moving_disc_advances_at_its_velocity() -> None:
+    env = env_with((MovingDisc(3.0, 3.0, 0.5, -0.25, 0.2),))
+    env.step(STOP)
+    env.step(STOP)
+    np.testing.assert_allclose(env.movers[0, :2], [3.0 + 0.5 * 0.4, 3.0 - 0.25 * 0.4], atol=1e-12)
+
+
+def test_moving_disc_is_drawn_into_the_costmap_as_a_static_one_would_be() -> None:
+    env = env_with((MovingDisc(3.0, 3.0, 0.5, 0.0, 0.2),))
+    assert cost_at(env, 2.85, 3.0) == 254
+    env.step(STOP)
+    assert cost_at(env, 2.85, 3.0) != 254
+    assert cost_at(env, 3.25, 3.0) == 254
+    generator = ScenarioGenerator(MOVING.scenario)
+    static = generator.from_obstacles(rasterised_disc(generator.cells, 3.1, 3.0, 0.2), (6.4, 6.4, 0.0), (9.0, 6.4))
+    np.testing.assert_array_equal(env._costmap.costs, static.costs)
+    np.testing.assert_array_equal(env._occupancy, static.lethal.astype(np.float32))
+
+
+def test_moving_disc_running_into_a_standing_robot_is_a_collision() -> None:
+    # Gap between the disc's edge and the robot's: 1.0 - 0.2 - 0.22 = 0.58 m, closed at 0.8 m/s after 0.725 s (step 4).
+    env = env_with((MovingDisc(5.4, 6.4, 0.8, 0.0, 0.2),))
+    for step in range(1, 4):
+        _, _, terminated, _, info = env.step(STOP)
+        assert not terminated, f"collision reported too early, at step {step}"
+    _, reward, terminated, _, info = env.step(STOP)
+    assert terminated and info["collision"]
+    assert reward < -DEFAULT.reward.r_max + 0.6
+
+
+def test_proximity_penalty_counts_moving_discs() -> None:
+    env = env_with((MovingDisc(6.4, 7.2, 0.0, -1.0, 0.2),))
+    _, _, terminated, _, info = env.step(STOP)
+    assert not terminated
+    assert info["proximity"] > 0.0
+    _, _, _, _, far = env_with((MovingDisc(6.4, 9.4, 0.0, 1.0, 0.2),)).step(STOP)
+    assert far["proximity"] == 0.0
+
+
+def test_generated_moving_discs_start_clear_and_cross_the_start_goal_segment() -> None:
+    params = MOVING.scenario
+    generator = ScenarioGenerator(params)
+    counts = []
+    for seed in range(40):
+        scenario = generator.generate(np.random.default_rng(seed))
+        counts.append(len(scenario.movers))
+        sx, sy, _ = scenario.start
+        gx, gy = scenario.goal
+        for m in scenario.movers:
+            assert math.hypot(m.x - sx, m.y - sy) >= m.radius + params.robot_radius + params.moving_start_clearance
+            assert params.moving_speed_min <= math.hypot(m.vx, m.vy) <= params.moving_speed_max
+            assert params.moving_radius_min <= m.radius <= params.moving_radius_max
+            t = np.linspace(0.0, params.moving_crossing_time_max, 6001)[:, None]
+            points = np.hstack([m.x + m.vx * t, m.y + m.vy * t])
+            seg = np.array([gx - sx, gy - sy])
+            along = np.clip(((points - [sx, sy]) @ seg) / (seg @ seg), 0.0, 1.0)
+            distance = np.linalg.norm(points - ([sx, sy] + along[:, None] * seg), axis=1)
+            assert distance.min() < 0.01
+    assert max(counts) <= 3
+    assert sum(counts) > 20
+
+
+def test_environment_with_moving_discs_passes_gymnasium_env_checker() -> None:
+    check_env(SacPlannerEnv(MOVING), skip_render_check=True)
+
+
+def test_moving_discs_follow_difficulty() -> None:
+    generator = ScenarioGenerator(MOVING.scenario)
+    assert all(generator.generate(np.random.default_rng(seed), difficulty=0.0).movers == () for seed in range(10))
+
+
+@pytest.mark.parametrize("count", [1, 3])
+def test_episodes_with_moving_discs_are_reproducible(count: int) -> None:
+    config = dataclasses.replace(DEFAULT, scenario=dataclasses.replace(DEFAULT.scenario, moving_obstacles_max=count))
+    a, b = SacPlannerEnv(config), SacPlannerEnv(config)
+    a.reset(seed=11)
+    b.reset(seed=11)
+    for _ in range(5):
+        obs_a, *_ = a.step(np.array([0.5, 0.1], dtype=np.float32))
+        obs_b, *_ = b.step(np.array([0.5, 0.1], dtype=np.float32))
+        np.testing.assert_array_equal(obs_a["image"], obs_b["image"])
+    np.testing.assert_array_equal(a.movers, b.movers)
