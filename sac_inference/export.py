@@ -97,6 +97,11 @@ def card_markdown(card: dict) -> str:
             f"(seed {ev.get('seed', '?')}; {ev.get('collisions', '?')} collisions, {ev.get('timeouts', '?')} timeouts)"
         ),
         f"- evaluation command: `{ev.get('command', '')}`",
+        *(
+            f"- evaluation with seed {extra['seed']}: success rate **{extra['success_rate']}** on {extra['episodes']} episodes "
+            f"({extra['collisions']} collisions, {extra['timeouts']} timeouts)"
+            for extra in card.get("extra_evaluations", [])
+        ),
         "",
         "## Robot limits",
         "",
@@ -126,8 +131,11 @@ def write_card(card: dict, model_path: Path) -> None:
     model_path.with_suffix(".md").write_text(card_markdown(card))
 
 
-def export(actor_file: Path, output: Path, episodes: int, seed: int, training_dir: Path | None, commit: str | None) -> dict:
-    """Export, write the card, evaluate the exported file through the loader, and update the card."""
+def export(
+    actor_file: Path, output: Path, episodes: int, seed: int, training_dir: Path | None, commit: str | None, extra_seeds: tuple[int, ...] = ()
+) -> dict:
+    """Export, write the card, evaluate the exported file through the loader (on ``seed``, then on each of
+    ``extra_seeds``), and update the card."""
     env_config = EnvConfig()
     actor = actor_from_checkpoint(actor_file, env_config)
     save_torchscript(actor, output)
@@ -161,21 +169,28 @@ def export(actor_file: Path, output: Path, episodes: int, seed: int, training_di
     }
     write_card(card, output)
     policy = load_policy(output)
-    scale = torch.from_numpy(env_config.limits.action_scale()).numpy()
-    bias = torch.from_numpy(env_config.limits.action_bias()).numpy()
-    started = time.monotonic()
-    result = evaluate(lambda im, ve: (policy.commands(im, ve) - bias) / scale, episodes, seed, Purpose.EVALUATION)
-    card["evaluation"] = {
-        "episodes": result.episodes,
-        "seed": seed,
-        "success_rate": result.success_rate,
-        "successes": result.successes,
-        "collisions": result.collisions,
-        "timeouts": result.timeouts,
-        "mean_steps_of_successes": result.mean_steps,
-        "wall_s": time.monotonic() - started,
-        "command": f"scripts/evaluate_sac --model sac_inference/models/{output.name} --episodes {episodes} --seed {seed}",
-    }
+    scale = env_config.limits.action_scale()
+    bias = env_config.limits.action_bias()
+    evaluations = []
+    for eval_seed in (seed, *extra_seeds):
+        started = time.monotonic()
+        result = evaluate(lambda im, ve: (policy.commands(im, ve) - bias) / scale, episodes, eval_seed, Purpose.EVALUATION)
+        evaluations.append(
+            {
+                "episodes": result.episodes,
+                "seed": eval_seed,
+                "success_rate": result.success_rate,
+                "successes": result.successes,
+                "collisions": result.collisions,
+                "timeouts": result.timeouts,
+                "mean_steps_of_successes": result.mean_steps,
+                "wall_s": time.monotonic() - started,
+                "command": f"scripts/evaluate_sac --model sac_inference/models/{output.name} --episodes {episodes} --seed {eval_seed}",
+            }
+        )
+    card["evaluation"] = evaluations[0]
+    if extra_seeds:
+        card["extra_evaluations"] = evaluations[1:]
     write_card(card, output)
     return card
 
@@ -189,8 +204,11 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--episodes", type=int, default=500, help="evaluation episodes (default 500)")
     parser.add_argument("--seed", type=int, default=0, help="evaluation seed (default 0)")
     parser.add_argument("--commit", default=None, help="source commit of the training code (default: git HEAD)")
+    parser.add_argument("--extra-seeds", type=int, nargs="*", default=[], help="further evaluation seeds, recorded in the card")
     args = parser.parse_args(argv)
-    card = export(args.actor, args.output, args.episodes, args.seed, args.training_dir, args.commit)
+    card = export(args.actor, args.output, args.episodes, args.seed, args.training_dir, args.commit, tuple(args.extra_seeds))
+    for evaluation in card.get("extra_evaluations", []):
+        print(json.dumps(evaluation))
     print(json.dumps(card["evaluation"]))
     print(f"success_rate: {card['evaluation']['success_rate']}")
 

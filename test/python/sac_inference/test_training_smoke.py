@@ -12,8 +12,9 @@ import pytest
 import torch
 
 from sac_inference.env import EnvConfig
-from sac_inference.export import actor_from_checkpoint
+from sac_inference.export import actor_from_checkpoint, export
 from sac_inference.networks import LEGACY_ENCODER_CHANNELS, encoder_channels_of
+from sac_inference.policy import load_policy, sha256_of
 from sac_inference.train import (
     SacAgent,
     TrainOptions,
@@ -156,3 +157,21 @@ def test_truncation_bootstraps_from_the_last_observation() -> None:
     np.testing.assert_allclose(buffer.rewards[:2, 0], [2.0, 2.0])
     np.testing.assert_allclose(buffer.discounts[:2, 0], [0.25, 0.5])
     np.testing.assert_array_equal(buffer.terminals[:2, 0], [0, 0])
+
+
+def test_export_writes_a_verified_model_with_its_card_and_every_evaluation(tmp_path: Path) -> None:
+    train(smoke_options(tmp_path / "run", 120))
+    output = tmp_path / "model.pt"
+    card = export(tmp_path / "run" / "best_actor.pt", output, episodes=2, seed=3, training_dir=tmp_path / "run", commit="abc123", extra_seeds=(4, 5))
+    policy = load_policy(output)
+    assert policy.card == json.loads(json.dumps(card))
+    assert card["sha256"] == sha256_of(output)
+    assert card["training"]["source_commit"] == "abc123"
+    assert card["training"]["env_steps"] == 120
+    assert tuple(card["training_options"]["encoder_channels"]) == (8, 16, 32)
+    assert [e["seed"] for e in (card["evaluation"], *card["extra_evaluations"])] == [3, 4, 5]
+    for evaluation in (card["evaluation"], *card["extra_evaluations"]):
+        assert evaluation["successes"] + evaluation["collisions"] + evaluation["timeouts"] == 2
+    markdown = output.with_suffix(".md").read_text()
+    assert card["sha256"] in markdown
+    assert "evaluation with seed 5" in markdown
