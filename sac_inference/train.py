@@ -65,6 +65,11 @@ class TrainOptions:
         alpha_lr: Adam learning rate of the temperature.
         initial_alpha: initial entropy temperature.
         target_entropy: target policy entropy (None: minus the action dimension).
+        final_target_entropy: target entropy after the anneal (None: no anneal). A lower target makes the
+            stochastic policy that collects data closer to the deterministic mean that is exported, so training
+            meets (and learns to leave) the poses where the mean command comes to rest.
+        entropy_anneal_start: env step at which the target entropy starts moving linearly to final_target_entropy.
+        entropy_anneal_env_steps: env steps the anneal takes.
         hidden: width of the MLP hidden layers.
         feature_dim: size of the encoder output.
         encoder_channels: output channels of the encoder's stride-2 convolutions (flag: comma-separated, ``8,16,32``).
@@ -103,6 +108,9 @@ class TrainOptions:
     alpha_lr: float = 3e-4
     initial_alpha: float = 0.1
     target_entropy: float | None = None
+    final_target_entropy: float | None = None
+    entropy_anneal_start: int = 200_000
+    entropy_anneal_env_steps: int = 50_000
     hidden: int = 256
     feature_dim: int = 64
     encoder_channels: tuple[int, ...] = ENCODER_CHANNELS
@@ -243,6 +251,15 @@ def random_shift(images: torch.Tensor, pad: int, generator: torch.Generator) -> 
     return padded[b, c, rows, cols]
 
 
+def target_entropy_at(options: TrainOptions, env_steps: int, action_dim: int = 2) -> float:
+    """Target entropy at ``env_steps``: target_entropy, then linear to final_target_entropy over the anneal window."""
+    start = -float(action_dim) if options.target_entropy is None else options.target_entropy
+    if options.final_target_entropy is None or env_steps <= options.entropy_anneal_start:
+        return start
+    frac = 1.0 if options.entropy_anneal_env_steps <= 0 else min(1.0, (env_steps - options.entropy_anneal_start) / options.entropy_anneal_env_steps)
+    return start + (options.final_target_entropy - start) * frac
+
+
 class SacAgent:
     """The critic (with the encoder), its target, the actor head and the temperature, with their optimisers."""
 
@@ -259,7 +276,8 @@ class SacAgent:
             p.requires_grad_(False)
         self.actor = ActorHead(options.feature_dim, VECTOR_SIZE, action_dim, options.hidden)
         self.log_alpha = torch.tensor(math.log(options.initial_alpha), requires_grad=True)
-        self.target_entropy = -float(action_dim) if options.target_entropy is None else options.target_entropy
+        self.action_dim = action_dim
+        self.target_entropy = target_entropy_at(options, 0, action_dim)
         self.critic_optimizer = torch.optim.Adam(self.critic.parameters(), lr=options.critic_lr)
         self.actor_optimizer = torch.optim.Adam(self.actor.parameters(), lr=options.actor_lr)
         self.alpha_optimizer = torch.optim.Adam([self.log_alpha], lr=options.alpha_lr)
@@ -505,6 +523,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
             observations[i] = next_obs
         env_steps += len(envs)
         bar.update(len(envs))
+        agent.target_entropy = target_entropy_at(options, env_steps, agent.action_dim)
 
         if env_steps >= options.learning_starts:
             update_credit += options.updates_per_env_step * len(envs)
@@ -524,6 +543,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
                 "train_success_100": float(np.mean(recent_success)) if recent_success else 0.0,
                 "difficulty": difficulty(),
                 "alpha": agent.alpha,
+                "target_entropy": agent.target_entropy,
                 "wall_s": elapsed_before + wall,
                 "updates_per_s": done_updates / update_time if update_time > 0 else 0.0,
                 "env_steps_per_s": env_steps / wall if wall > 0 else 0.0,
@@ -558,6 +578,16 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     return summary
 
 
+def optional_float(text: str) -> float | None:
+    """A float, or None for ``none``."""
+    if text.strip().lower() == "none":
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number or 'none', got {text!r}") from None
+
+
 def parse_channels(text: str) -> tuple[int, ...]:
     """``"8,16,32"`` -> (8, 16, 32); every entry must be a positive integer."""
     try:
@@ -579,8 +609,8 @@ def parse_options(argv: list[str] | None = None) -> tuple[TrainOptions, bool]:
             parser.add_argument(flag, type=parse_channels, default=default, help=f"(default {','.join(map(str, default))})")
         elif isinstance(default, bool):
             parser.add_argument(flag, type=lambda s: s.lower() in ("1", "true", "yes"), default=default, help=f"(default {default})")
-        elif default is None:
-            parser.add_argument(flag, type=float, default=None, help="(default: minus the action dimension)")
+        elif "None" in str(f.type):
+            parser.add_argument(flag, type=optional_float, default=default, help=f"a number or 'none' (default {default})")
         else:
             parser.add_argument(flag, type=type(default), default=default, help=f"(default {default})")
     parser.add_argument("--resume", action="store_true", help="continue from output_dir/checkpoint.pt")

@@ -21,6 +21,7 @@ from sac_inference.train import (
     parse_channels,
     parse_options,
     random_shift,
+    target_entropy_at,
     train,
     training_env_config,
 )
@@ -71,6 +72,17 @@ def test_parse_options_maps_flags_to_fields() -> None:
     options, resume = parse_options(["--total-env-steps", "1234", "--augment-pad", "0", "--progress", "false", "--resume"])
     assert options.total_env_steps == 1234 and options.augment_pad == 0 and options.progress is False
     assert resume
+
+
+def test_target_entropy_anneals_linearly_in_its_window() -> None:
+    options = TrainOptions(target_entropy=None, final_target_entropy=-4.0, entropy_anneal_start=1000, entropy_anneal_env_steps=500)
+    assert [target_entropy_at(options, step) for step in (0, 1000, 1250, 1500, 9999)] == [-2.0, -2.0, -3.0, -4.0, -4.0]
+    fixed = TrainOptions(target_entropy=-1.5, final_target_entropy=None)
+    assert target_entropy_at(fixed, 10**9) == -1.5
+    parsed, _ = parse_options(["--final-target-entropy", "none", "--target-entropy", "-3"])
+    assert parsed.final_target_entropy is None and parsed.target_entropy == -3.0
+    with pytest.raises(SystemExit):
+        parse_options(["--final-target-entropy", "low"])
 
 
 def test_encoder_channels_flag_builds_that_encoder() -> None:
