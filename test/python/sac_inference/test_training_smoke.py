@@ -15,6 +15,8 @@ from sac_inference.env import EnvConfig
 from sac_inference.export import actor_from_checkpoint, export
 from sac_inference.networks import LEGACY_ENCODER_CHANNELS, encoder_channels_of
 from sac_inference.policy import load_policy, sha256_of
+from sac_inference.select_actor import main as select_main
+from sac_inference.select_actor import validate_actor
 from sac_inference.train import (
     SacAgent,
     TrainOptions,
@@ -187,3 +189,19 @@ def test_export_writes_a_verified_model_with_its_card_and_every_evaluation(tmp_p
     markdown = output.with_suffix(".md").read_text()
     assert card["sha256"] in markdown
     assert "evaluation with seed 5" in markdown
+
+
+def test_select_actor_picks_the_best_validation_candidate(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    train(smoke_options(tmp_path / "run", 120))
+    capsys.readouterr()
+    best, final = tmp_path / "run" / "best_actor.pt", tmp_path / "run" / "final_actor.pt"
+    results = [validate_actor(path, 4, seed=2) for path in (best, final)]
+    target = tmp_path / "selected.pt"
+    assert select_main([str(best), str(final), "--episodes", "4", "--seed", "2", "--threads", "1", "--copy-to", str(target)]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    expected = best if results[0].success_rate >= results[1].success_rate else final
+    assert lines[-1] == f"selected: {expected}"
+    assert f"success_rate {results[0].success_rate:.4f}" in lines[0]
+    assert target.read_bytes() == expected.read_bytes()
+    assert select_main([str(tmp_path / "missing.pt")]) == 2
+    assert "candidate file not found" in capsys.readouterr().err
