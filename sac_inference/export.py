@@ -97,6 +97,7 @@ def card_markdown(card: dict) -> str:
             f"(seed {ev.get('seed', '?')}; {ev.get('collisions', '?')} collisions, {ev.get('timeouts', '?')} timeouts)"
         ),
         f"- evaluation command: `{ev.get('command', '')}`",
+        *([f"- selection: {card['selection']}"] if card.get("selection") else []),
         *(
             f"- evaluation with seed {extra['seed']}: success rate **{extra['success_rate']}** on {extra['episodes']} episodes "
             f"({extra['collisions']} collisions, {extra['timeouts']} timeouts)"
