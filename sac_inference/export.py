@@ -19,6 +19,7 @@ import dataclasses
 import json
 import subprocess
 import time
+import zipfile
 from pathlib import Path
 
 import torch
@@ -60,6 +61,21 @@ def save_torchscript(actor: DeterministicActor, path: str | Path, image_shape: t
     with torch.no_grad():
         traced = torch.jit.trace(actor.eval(), example)
     torch.jit.save(traced, str(path), _extra_files={VERSION_EXTRA_FILE: OBSERVATION_VERSION})
+    strip_debug_records(path)
+
+
+def strip_debug_records(path: Path) -> None:
+    """Drop the archive's ``*.debug_pkl`` records, which hold the exporting machine's source paths.
+
+    They only map operations back to source lines for error messages; loading does not need them.
+    """
+    with zipfile.ZipFile(path) as source:
+        records = [(info, source.read(info)) for info in source.infolist() if not info.filename.endswith(".debug_pkl")]
+    stripped = path.with_name(path.name + ".tmp")
+    with zipfile.ZipFile(stripped, "w", compression=zipfile.ZIP_STORED) as target:
+        for info, data in records:
+            target.writestr(info, data)
+    stripped.replace(path)
 
 
 def source_commit() -> str:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 import shutil
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +48,28 @@ def test_exported_module_matches_eager_network(tmp_path: Path) -> None:
         scripted = reloaded(images, vectors)
     assert eager.shape == (100, 2)
     assert torch.max(torch.abs(eager - scripted)).item() <= 1e-6
+
+
+def archive_holds_machine_paths(path: Path) -> list[str]:
+    """Names of archive records that mention the source checkout's absolute path or are debug records."""
+    checkout = str(Path(__file__).resolve().parents[3]).encode()
+    with zipfile.ZipFile(path) as archive:
+        return [n for n in archive.namelist() if n.endswith(".debug_pkl") or checkout in archive.read(n)]
+
+
+def test_export_keeps_no_machine_paths_and_still_loads(tmp_path: Path) -> None:
+    actor = make_actor(seed=4)
+    path = write_model(actor, tmp_path / "model.pt")
+    assert archive_holds_machine_paths(path) == []
+    images, vectors = random_inputs(10, seed=5)
+    with torch.no_grad():
+        expected = actor(images, vectors)
+    assert torch.max(torch.abs(load_policy(path).module(images, vectors) - expected)).item() <= 1e-6
+
+
+@pytest.mark.skipif(not default_model_path().is_file(), reason="no shipped model in this checkout")
+def test_shipped_model_keeps_no_machine_paths() -> None:
+    assert archive_holds_machine_paths(default_model_path()) == []
 
 
 def test_rescaling_lives_inside_the_module(tmp_path: Path) -> None:
