@@ -12,6 +12,7 @@ the reward at every step.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
@@ -64,6 +65,10 @@ class RobotLimits:
         """Per-component offset that maps a [-1, 1] action onto (v, w)."""
         return np.array([(self.max_linear + self.min_linear) / 2.0, 0.0], dtype=np.float32)
 
+    def action_from_command(self, commands: np.ndarray) -> np.ndarray:
+        """Normalised actions for (v, w) commands (..., 2): the inverse of the action mapping, unclipped."""
+        return (np.asarray(commands, dtype=np.float32) - self.action_bias()) / self.action_scale()
+
 
 @dataclass(frozen=True)
 class EnvConfig:
@@ -92,6 +97,10 @@ class EnvConfig:
     polar: PolarSpec = field(default_factory=PolarSpec)
     reward: RewardParams = field(default_factory=RewardParams)
     scenario: ScenarioParams = field(default_factory=ScenarioParams)
+
+    def with_moving_obstacles(self, count: int) -> EnvConfig:
+        """This configuration with up to ``count`` moving discs per scenario (0: none)."""
+        return dataclasses.replace(self, scenario=dataclasses.replace(self.scenario, moving_obstacles_max=count))
 
 
 class SacPlannerEnv(gym.Env):
@@ -187,18 +196,11 @@ class SacPlannerEnv(gym.Env):
         costs = scenario.costs.copy()
         occupancy = self._static_occupancy.copy()
         res = scenario.resolution
-        height, width = costs.shape
         for x, y, _, _, radius in self.movers:
-            margin = radius + self._inflation.inflation_radius + 2 * res
-            x0, x1 = max(0, math.floor((x - margin) / res)), min(width, math.ceil((x + margin) / res))
-            y0, y1 = max(0, math.floor((y - margin) / res)), min(height, math.ceil((y + margin) / res))
-            if x0 >= x1 or y0 >= y1:
+            window, disc = self.generator.disc_window(x, y, radius, margin=self._inflation.inflation_radius + res)
+            if disc.size == 0:
                 continue
-            cx = (np.arange(x0, x1) + 0.5) * res
-            cy = (np.arange(y0, y1) + 0.5) * res
-            disc = (cx[None, :] - x) ** 2 + (cy[:, None] - y) ** 2 <= radius**2
             raw = np.where(disc, LETHAL_OBSTACLE, FREE_SPACE).astype(np.uint8)
-            window = (slice(y0, y1), slice(x0, x1))
             # Inflating a union of obstacles gives the cell-wise maximum of their inflations.
             np.maximum(costs[window], inflate(raw, res, self._inflation), out=costs[window])
             occupancy[window][disc] = 1.0

@@ -14,7 +14,6 @@ for measuring how the policy copes with dynamics).
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 import time
 from pathlib import Path
@@ -47,11 +46,9 @@ def main(argv: list[str] | None = None) -> int:
     except ModelLoadError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
-    config = EnvConfig()
-    config = dataclasses.replace(config, scenario=dataclasses.replace(config.scenario, moving_obstacles_max=args.moving_obstacles))
-    scale, bias = config.limits.action_scale(), config.limits.action_bias()
+    config = EnvConfig().with_moving_obstacles(args.moving_obstacles)
     started = time.monotonic()
-    result = evaluate(lambda im, ve: (policy.commands(im, ve) - bias) / scale, args.episodes, args.seed, Purpose.EVALUATION, env=SacPlannerEnv(config))
+    result = evaluate(lambda im, ve: config.limits.action_from_command(policy.commands(im, ve)), args.episodes, args.seed, Purpose.EVALUATION, env=SacPlannerEnv(config))
     print(f"model: {policy.model_id}")
     print(f"episodes: {result.episodes} seed: {args.seed} moving_obstacles: {args.moving_obstacles} successes: {result.successes} collisions: {result.collisions} timeouts: {result.timeouts}")
     print(f"mean_steps_of_successes: {result.mean_steps:.1f} wall_s: {time.monotonic() - started:.1f}")

@@ -186,12 +186,10 @@ def export(
     }
     write_card(card, output)
     policy = load_policy(output)
-    scale = env_config.limits.action_scale()
-    bias = env_config.limits.action_bias()
     evaluations = []
     for eval_seed in (seed, *extra_seeds):
         started = time.monotonic()
-        result = evaluate(lambda im, ve: (policy.commands(im, ve) - bias) / scale, episodes, eval_seed, Purpose.EVALUATION)
+        result = evaluate(lambda im, ve: env_config.limits.action_from_command(policy.commands(im, ve)), episodes, eval_seed, Purpose.EVALUATION)
         evaluations.append(
             {
                 "episodes": result.episodes,

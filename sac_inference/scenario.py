@@ -129,16 +129,22 @@ class ScenarioGenerator:
         self._y = centres[:, None]
 
     def _window(self, cx: float, cy: float, half: float) -> tuple[slice, slice]:
+        """Rows and columns of the cells within ``half`` of (cx, cy), clipped to the grid (possibly empty)."""
         res = self.params.resolution
         lo_x = max(0, int((cx - half) / res))
-        hi_x = min(self.cells, int((cx + half) / res) + 2)
+        hi_x = max(lo_x, min(self.cells, int((cx + half) / res) + 2))
         lo_y = max(0, int((cy - half) / res))
-        hi_y = min(self.cells, int((cy + half) / res) + 2)
+        hi_y = max(lo_y, min(self.cells, int((cy + half) / res) + 2))
         return slice(lo_y, hi_y), slice(lo_x, hi_x)
 
+    def disc_window(self, cx: float, cy: float, radius: float, margin: float = 0.0) -> tuple[tuple[slice, slice], np.ndarray]:
+        """Grid window around a disc (extended by ``margin`` m) and the mask of the cells whose centre is in the disc."""
+        ys, xs = self._window(cx, cy, radius + margin)
+        return (ys, xs), (self._x[:, xs] - cx) ** 2 + (self._y[ys, :] - cy) ** 2 <= radius**2
+
     def _draw_disc(self, grid: np.ndarray, cx: float, cy: float, radius: float) -> None:
-        ys, xs = self._window(cx, cy, radius)
-        grid[ys, xs] |= (self._x[:, xs] - cx) ** 2 + (self._y[ys, :] - cy) ** 2 <= radius**2
+        window, disc = self.disc_window(cx, cy, radius)
+        grid[window] |= disc
 
     def _draw_box(self, grid: np.ndarray, cx: float, cy: float, half_w: float, half_h: float, angle: float) -> None:
         ys, xs = self._window(cx, cy, math.hypot(half_w, half_h))

@@ -29,12 +29,10 @@ def validate_actor(actor_file: Path, episodes: int, seed: int, env_config: EnvCo
     """Success of the deterministic actor in ``actor_file`` on ``episodes`` validation episodes of ``seed``."""
     env_config = env_config or EnvConfig()
     actor = actor_from_checkpoint(actor_file, env_config)
-    scale, bias = env_config.limits.action_scale(), env_config.limits.action_bias()
 
     def policy(images, vectors):
         with torch.no_grad():
-            commands = actor(torch.from_numpy(images), torch.from_numpy(vectors)).numpy()
-        return (commands - bias) / scale
+            return env_config.limits.action_from_command(actor(torch.from_numpy(images), torch.from_numpy(vectors)).numpy())
 
     return evaluate(policy, episodes, seed, Purpose.VALIDATION)
 

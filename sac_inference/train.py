@@ -400,10 +400,7 @@ def save_actor(agent: SacAgent, env_config: EnvConfig, path: Path, extra: dict) 
 def training_env_config(options: TrainOptions, env_config: EnvConfig | None = None) -> EnvConfig:
     """The environment configuration a run trains in: ``env_config`` (default EnvConfig()) with the options' moving discs."""
     env_config = env_config or EnvConfig()
-    if options.moving_obstacles_max > 0:
-        scenario = dataclasses.replace(env_config.scenario, moving_obstacles_max=options.moving_obstacles_max)
-        env_config = dataclasses.replace(env_config, scenario=scenario)
-    return env_config
+    return env_config.with_moving_obstacles(options.moving_obstacles_max) if options.moving_obstacles_max > 0 else env_config
 
 
 def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | None = None) -> dict:

@@ -156,3 +156,11 @@ def test_bad_calls_raise_clear_errors() -> None:
         env.step(np.array([math.nan, 0.0], np.float32))
     with pytest.raises(ValueError, match="difficulty"):
         env.set_difficulty(1.5)
+
+
+def test_action_from_command_inverts_the_action_mapping() -> None:
+    env = SacPlannerEnv(CONFIG)
+    actions = np.array([[-1.0, 1.0], [0.0, 0.0], [0.5, -0.25], [1.0, -1.0]], dtype=np.float32)
+    commands = np.stack([env.command_from_action(a) for a in actions])
+    np.testing.assert_allclose(LIMITS.action_from_command(commands), actions, atol=1e-6)
+    np.testing.assert_allclose(LIMITS.action_from_command([0.55, 1.0]), [1.0, 1.0], atol=1e-6)

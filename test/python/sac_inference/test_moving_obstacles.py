@@ -127,3 +127,10 @@ def test_episodes_with_moving_discs_are_reproducible(count: int) -> None:
         obs_b, *_ = b.step(np.array([0.5, 0.1], dtype=np.float32))
         np.testing.assert_array_equal(obs_a["image"], obs_b["image"])
     np.testing.assert_array_equal(a.movers, b.movers)
+
+
+def test_moving_disc_outside_the_world_leaves_the_costmap_static() -> None:
+    env = env_with((MovingDisc(-3.0, -2.0, 0.1, 0.0, 0.3),))
+    env.step(STOP)
+    np.testing.assert_array_equal(env._costmap.costs, env.scenario.costs)
+    assert env._occupancy.sum() == 0.0
