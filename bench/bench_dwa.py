@@ -12,8 +12,6 @@ This prints figures; it is not a test.
 from __future__ import annotations
 
 import argparse
-import importlib.machinery
-import importlib.util
 import sys
 from collections import defaultdict
 from pathlib import Path
@@ -22,18 +20,10 @@ from typing import Any
 import numpy as np
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
+# The loader of scripts/check_dwa_reference (case decoding and comparison rules) lives with the tests that share it.
+sys.path.insert(0, str(REPO_ROOT / "test" / "python" / "dwa"))
 
-
-def load_check_module() -> Any:
-    """scripts/check_dwa_reference as a module (case decoding and comparison rules)."""
-    path = REPO_ROOT / "scripts" / "check_dwa_reference"
-    loader = importlib.machinery.SourceFileLoader("check_dwa_reference", str(path))
-    spec = importlib.util.spec_from_loader("check_dwa_reference", loader)
-    assert spec is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["check_dwa_reference"] = module
-    loader.exec_module(module)
-    return module
+from dwa_test_support import load_check_module
 
 
 def case_class(case: dict[str, Any]) -> str:
