@@ -7,6 +7,29 @@
 namespace hybrid_local_planner {
 namespace dwa {
 
+namespace {
+
+/// Calls visit(mx, my) for each cell of the densified plan's first run of cells that lie on the
+/// costmap and are not unknown; false when the plan has no such cell.
+template <typename Visit>
+bool visitFirstKnownRun(const CostmapView& costmap, const Plan& plan, Visit&& visit) {
+  bool started = false;
+  const WorldBox box = costmapBox(costmap, costmap.resolution);
+  visitDensifiedPlan(plan, costmap.resolution, [&](double x, double y) {
+    unsigned int mx = 0;
+    unsigned int my = 0;
+    if (costmap.worldToMap(x, y, mx, my) && costmap.getCost(mx, my) != cost_values::kNoInformation) {
+      visit(mx, my);
+      started = true;
+      return true;
+    }
+    return !started;
+  }, &box);
+  return started;
+}
+
+}  // namespace
+
 void MapGrid::reset(const CostmapView& costmap) {
   size_x_ = costmap.size_x;
   size_y_ = costmap.size_y;
@@ -25,19 +48,10 @@ void MapGrid::seed(std::size_t index, unsigned int mx) {
 
 bool MapGrid::computeFromPath(const CostmapView& costmap, const Plan& plan) {
   reset(costmap);
-  bool started = false;
-  const WorldBox box = costmapBox(costmap, costmap.resolution);
-  visitDensifiedPlan(plan, costmap.resolution, [&](double x, double y) {
-    unsigned int mx = 0;
-    unsigned int my = 0;
-    if (costmap.worldToMap(x, y, mx, my) && costmap.getCost(mx, my) != cost_values::kNoInformation) {
-      seed(costmap.index(mx, my), mx);
-      started = true;
-      return true;
-    }
-    return !started;
-  }, &box);
-  if (!started) {
+  const bool found = visitFirstKnownRun(costmap, plan, [&](unsigned int mx, unsigned int my) {
+    seed(costmap.index(mx, my), mx);
+  });
+  if (!found) {
     return false;
   }
   propagate(costmap);
@@ -46,22 +60,13 @@ bool MapGrid::computeFromPath(const CostmapView& costmap, const Plan& plan) {
 
 bool MapGrid::computeFromLocalGoal(const CostmapView& costmap, const Plan& plan) {
   reset(costmap);
-  bool started = false;
   unsigned int goal_mx = 0;
   unsigned int goal_my = 0;
-  const WorldBox box = costmapBox(costmap, costmap.resolution);
-  visitDensifiedPlan(plan, costmap.resolution, [&](double x, double y) {
-    unsigned int mx = 0;
-    unsigned int my = 0;
-    if (costmap.worldToMap(x, y, mx, my) && costmap.getCost(mx, my) != cost_values::kNoInformation) {
-      goal_mx = mx;
-      goal_my = my;
-      started = true;
-      return true;
-    }
-    return !started;
-  }, &box);
-  if (!started) {
+  const bool found = visitFirstKnownRun(costmap, plan, [&](unsigned int mx, unsigned int my) {
+    goal_mx = mx;
+    goal_my = my;
+  });
+  if (!found) {
     return false;
   }
   costmap.mapToWorld(goal_mx, goal_my, goal_x_, goal_y_);
