@@ -23,7 +23,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import numpy as np
 import torch
 
-from sac_inference.observation import Costmap, build_observation
+from hlp_common.costmap import Costmap
+from sac_inference.observation import build_observation
 from sac_inference.policy import default_model_path, load_policy
 from sac_inference.reference_request import reference_costmap, reference_request
 from sac_inference.service_handler import SacCommandHandler

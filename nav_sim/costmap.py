@@ -12,19 +12,13 @@ layer, and the inflation layer. Values are costmap_2d's (0 free .. 252, 253 insc
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
+from hlp_common.costs import FREE_SPACE, LETHAL_OBSTACLE, NO_INFORMATION
+from hlp_common.inflation import InflationParams, footprint_radii, inflate
 from nav_sim.grid import GridMap
-from nav_sim.inflation import (
-    FREE_SPACE,
-    LETHAL_OBSTACLE,
-    NO_INFORMATION,
-    InflationParams,
-    footprint_radii,
-    inflate,
-)
 from nav_sim.raytrace import convex_fill_cells_small, line_flat_indices
 
 
@@ -286,24 +280,3 @@ class LocalCostmap:
 def global_costmap(grid: GridMap, inflation: InflationParams, track_unknown_space: bool = True) -> np.ndarray:
     """Cost array of the known map: static layer (trinary) plus inflation, costmap_2d values."""
     return inflate(grid.static_costs(track_unknown_space), grid.resolution, inflation, inflate_unknown=False)
-
-
-@dataclass
-class CostmapSnapshot:
-    """A copy of a costmap handed to planners: costs [my, mx] uint8 with its geometry."""
-
-    costs: np.ndarray
-    resolution: float
-    origin_x: float
-    origin_y: float
-    frame: str = field(default="odom")
-
-    @property
-    def size_x(self) -> int:
-        """Cells along x."""
-        return int(self.costs.shape[1])
-
-    @property
-    def size_y(self) -> int:
-        """Cells along y."""
-        return int(self.costs.shape[0])

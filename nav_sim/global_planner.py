@@ -16,7 +16,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from nav_sim.inflation import INSCRIBED_INFLATED_OBSTACLE, NO_INFORMATION
+from hlp_common.costs import INSCRIBED_INFLATED_OBSTACLE, NO_INFORMATION
 
 
 class PlanningError(ValueError):

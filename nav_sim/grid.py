@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, NO_INFORMATION
+from hlp_common.costs import FREE_SPACE, LETHAL_OBSTACLE, NO_INFORMATION
 
 #: Occupancy values, as nav_msgs/OccupancyGrid uses them.
 OCC_FREE = 0

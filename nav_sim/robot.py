@@ -7,6 +7,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from hlp_common.unicycle import VelocityLimits, advance_pose, limit_velocity
+
 
 def rectangle_footprint(length: float, width: float) -> np.ndarray:
     """Corners (4, 2) of a rectangle centred on the robot origin, x forward, counter-clockwise."""
@@ -56,6 +58,10 @@ class RobotParams:
         if not math.isfinite(self.min_v) or self.min_v > 0:
             raise ValueError(f"RobotParams.min_v must be finite and <= 0, got {self.min_v!r}")
 
+    def velocity_limits(self) -> VelocityLimits:
+        """The velocity and acceleration limits as the shared integrator takes them."""
+        return VelocityLimits(self.min_v, self.max_v, self.max_w, self.acc_v, self.acc_w)
+
 
 def is_convex(polygon: np.ndarray) -> bool:
     """True if the polygon's vertices turn the same way everywhere (collinear points allowed)."""
@@ -77,29 +83,11 @@ class RobotState:
     w: float = 0.0
 
 
-def limit_velocity(current: float, target: float, acc: float, dt: float) -> float:
-    """Move ``current`` towards ``target`` by at most ``acc * dt``."""
-    step = acc * dt
-    return min(max(target, current - step), current + step)
-
-
 def step_robot(state: RobotState, cmd_v: float, cmd_w: float, dt: float, params: RobotParams) -> RobotState:
     """Advance the robot by ``dt``: clamp the command, apply acceleration limits, integrate the arc."""
-    target_v = min(max(cmd_v, params.min_v), params.max_v)
-    target_w = min(max(cmd_w, -params.max_w), params.max_w)
-    v = limit_velocity(state.v, target_v, params.acc_v, dt)
-    w = limit_velocity(state.w, target_w, params.acc_w, dt)
-    yaw = state.yaw
-    if abs(w) > 1e-9:
-        new_yaw = yaw + w * dt
-        x = state.x + v / w * (math.sin(new_yaw) - math.sin(yaw))
-        y = state.y - v / w * (math.cos(new_yaw) - math.cos(yaw))
-    else:
-        new_yaw = yaw
-        x = state.x + v * dt * math.cos(yaw)
-        y = state.y + v * dt * math.sin(yaw)
-    new_yaw = math.atan2(math.sin(new_yaw), math.cos(new_yaw))
-    return RobotState(x, y, new_yaw, v, w)
+    v, w = limit_velocity((state.v, state.w), (cmd_v, cmd_w), params.velocity_limits(), dt)
+    x, y, yaw = advance_pose(state.x, state.y, state.yaw, v, w, dt)
+    return RobotState(x, y, yaw, v, w)
 
 
 def transform_footprint(footprint: np.ndarray, x: float, y: float, yaw: float) -> np.ndarray:

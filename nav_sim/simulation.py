@@ -15,17 +15,14 @@ from typing import Any
 
 import numpy as np
 
+from hlp_common.costmap import Costmap
+from hlp_common.costs import INSCRIBED_INFLATED_OBSTACLE, NO_INFORMATION
+from hlp_common.inflation import InflationParams, footprint_radii
 from nav_sim.agents import DiscAgent, agent_discs
 from nav_sim.collision import CollisionChecker
-from nav_sim.costmap import CostmapParams, CostmapSnapshot, LocalCostmap, global_costmap
+from nav_sim.costmap import CostmapParams, LocalCostmap, global_costmap
 from nav_sim.global_planner import DijkstraParams, PlanningError, plan_path
 from nav_sim.grid import GridMap
-from nav_sim.inflation import (
-    INSCRIBED_INFLATED_OBSTACLE,
-    NO_INFORMATION,
-    InflationParams,
-    footprint_radii,
-)
 from nav_sim.lidar import Lidar, LidarParams, front_distance
 from nav_sim.planners.protocol import LocalPlanner, PlannerInput
 from nav_sim.robot import RobotParams, RobotState, step_robot, transform_footprint
@@ -326,14 +323,14 @@ class Simulation:
         a = yaw + self.lidar.angles[valid]
         return np.stack([ox + r * np.cos(a), oy + r * np.sin(a)], axis=1)
 
-    def update_costmap(self) -> CostmapSnapshot:
+    def update_costmap(self) -> Costmap:
         """Update the local costmap from the latest scan; returns a copy for the planner."""
         s = self.state
         self.local_costmap.update((s.x, s.y, s.yaw), self.sensor_origin(self.scan_pose), self.scan_points())
         g = self.local_costmap.geometry
-        return CostmapSnapshot(self.local_costmap.costs.copy(), g.resolution, g.origin_x, g.origin_y)
+        return Costmap(self.local_costmap.costs.copy(), g.resolution, g.origin_x, g.origin_y)
 
-    def planner_input(self, costmap: CostmapSnapshot) -> PlannerInput:
+    def planner_input(self, costmap: Costmap) -> PlannerInput:
         """Input of the next planner cycle."""
         s = self.state
         scan = (self.scan, self.lidar.angles) if self.scan is not None else None

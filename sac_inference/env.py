@@ -21,11 +21,13 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, InflationParams, inflate
+from hlp_common.costmap import Costmap
+from hlp_common.costs import FREE_SPACE, LETHAL_OBSTACLE
+from hlp_common.inflation import InflationParams, inflate
+from hlp_common.unicycle import VelocityLimits, advance_pose, limit_velocity
 from sac_inference.observation import (
     VECTOR_LIMIT,
     VECTOR_SIZE,
-    Costmap,
     PolarSpec,
     build_observation,
     goal_in_robot_frame,
@@ -40,8 +42,8 @@ from sac_inference.scenario import Scenario, ScenarioGenerator, ScenarioParams
 
 
 @dataclass(frozen=True)
-class RobotLimits:
-    """Velocity and acceleration limits of the robot.
+class RobotLimits(VelocityLimits):
+    """Velocity and acceleration limits of the training robot, and the action mapping onto them.
 
     Attributes:
         min_linear: smallest linear velocity (m/s); negative means reversing is allowed.
@@ -208,28 +210,16 @@ class SacPlannerEnv(gym.Env):
         self._occupancy = occupancy
 
     def _apply_limits(self, command: np.ndarray) -> np.ndarray:
-        lim = self.config.limits
-        dt = self.config.control_period
-        dv = np.clip(command[0] - self.velocity[0], -lim.linear_acceleration * dt, lim.linear_acceleration * dt)
-        dw = np.clip(command[1] - self.velocity[1], -lim.angular_acceleration * dt, lim.angular_acceleration * dt)
-        v = float(np.clip(self.velocity[0] + dv, lim.min_linear, lim.max_linear))
-        w = float(np.clip(self.velocity[1] + dw, -lim.max_angular, lim.max_angular))
-        return np.array([v, w])
+        return np.array(limit_velocity(tuple(self.velocity), tuple(command), self.config.limits, self.config.control_period))
 
     def _integrate(self) -> bool:
         """Advance the pose (and the moving discs) over one control period; True if the robot disc touched an obstacle."""
         sub_dt = self.config.control_period / self.config.integration_substeps
-        v, w = self.velocity
+        v, w = (float(value) for value in self.velocity)
         radius = self.config.scenario.robot_radius
-        x, y, yaw = self.pose
+        x, y, yaw = (float(value) for value in self.pose)
         for _ in range(self.config.integration_substeps):
-            if abs(w) > 1e-9:
-                x += v / w * (math.sin(yaw + w * sub_dt) - math.sin(yaw))
-                y -= v / w * (math.cos(yaw + w * sub_dt) - math.cos(yaw))
-            else:
-                x += v * sub_dt * math.cos(yaw)
-                y += v * sub_dt * math.sin(yaw)
-            yaw = math.atan2(math.sin(yaw + w * sub_dt), math.cos(yaw + w * sub_dt))
+            x, y, yaw = advance_pose(x, y, yaw, v, w, sub_dt)
             hit_mover = False
             if len(self.movers):
                 self.movers[:, 0:2] += self.movers[:, 2:4] * sub_dt

@@ -18,7 +18,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from nav_sim.inflation import LETHAL_OBSTACLE, NO_INFORMATION
+from hlp_common.costmap import Costmap
+from hlp_common.costs import LETHAL_OBSTACLE, NO_INFORMATION
 
 OBSERVATION_VERSION = "polar-v1"
 """Identifier of this observation layout; a model trained on it carries the same string."""
@@ -91,43 +92,6 @@ class PolarSpec:
     def to_dict(self) -> dict:
         """Plain dictionary of the fields, for model cards."""
         return asdict(self)
-
-
-@dataclass(frozen=True)
-class Costmap:
-    """A costmap_2d-style grid.
-
-    Attributes:
-        costs: uint8 array indexed [my, mx] (row-major, as costmap_2d stores its char map).
-        resolution: cell size (m).
-        origin_x: x (m) of the lower-left corner of cell (0, 0) in the costmap frame.
-        origin_y: y (m) of the lower-left corner of cell (0, 0) in the costmap frame.
-    """
-
-    costs: np.ndarray
-    resolution: float
-    origin_x: float
-    origin_y: float
-
-    def __post_init__(self) -> None:
-        costs = self.costs
-        if not isinstance(costs, np.ndarray) or costs.ndim != 2 or costs.dtype != np.uint8:
-            raise ValueError(
-                f"costmap costs must be a 2-D uint8 array, got {type(costs).__name__} "
-                f"shape {getattr(costs, 'shape', None)} dtype {getattr(costs, 'dtype', None)}"
-            )
-        if costs.size == 0:
-            raise ValueError("costmap is empty (width or height is 0)")
-        if not math.isfinite(self.resolution) or self.resolution <= 0:
-            raise ValueError(f"costmap resolution must be finite and > 0, got {self.resolution!r}")
-        if not (math.isfinite(self.origin_x) and math.isfinite(self.origin_y)):
-            raise ValueError(f"costmap origin must be finite, got ({self.origin_x!r}, {self.origin_y!r})")
-
-    def contains(self, x: float, y: float) -> bool:
-        """Whether the point (x, y) in the costmap frame lies on the grid."""
-        mx = math.floor((x - self.origin_x) / self.resolution)
-        my = math.floor((y - self.origin_y) / self.resolution)
-        return 0 <= mx < self.costs.shape[1] and 0 <= my < self.costs.shape[0]
 
 
 @dataclass(frozen=True)

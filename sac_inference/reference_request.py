@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, InflationParams, inflate
-from sac_inference.observation import Costmap, build_observation
+from hlp_common.costmap import Costmap
+from hlp_common.costs import FREE_SPACE, LETHAL_OBSTACLE
+from hlp_common.inflation import InflationParams, inflate
+from sac_inference.observation import build_observation
 from sac_inference.service_handler import CommandRequest
 
 

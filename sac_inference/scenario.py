@@ -19,7 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
-from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, InflationParams, inflate
+from hlp_common.costs import FREE_SPACE, LETHAL_OBSTACLE
+from hlp_common.inflation import InflationParams, inflate
 
 
 @dataclass(frozen=True)

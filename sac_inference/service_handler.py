@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from sac_inference.observation import Costmap, build_observation
+from hlp_common.costmap import Costmap
+from sac_inference.observation import build_observation
 from sac_inference.policy import LoadedPolicy
 
 

@@ -8,7 +8,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from nav_sim.costmap import CostmapSnapshot
+from hlp_common.costmap import Costmap
 
 
 @dataclass
@@ -26,7 +26,7 @@ class PlannerInput:
         scan: latest LiDAR ranges (REP 117 conventions) and their beam angles.
     """
 
-    costmap: CostmapSnapshot
+    costmap: Costmap
     pose: tuple[float, float, float]
     velocity: tuple[float, float]
     plan: np.ndarray

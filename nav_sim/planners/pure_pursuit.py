@@ -13,7 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nav_sim.inflation import INSCRIBED_INFLATED_OBSTACLE
+from hlp_common.costs import INSCRIBED_INFLATED_OBSTACLE, NO_INFORMATION
+from hlp_common.unicycle import arc_positions
 from nav_sim.planners.protocol import PlannerInput, PlannerOutput
 
 
@@ -120,16 +121,11 @@ class PurePursuitPlanner:
         x, y, yaw = inp.pose
         n = 10
         t = np.linspace(cm.resolution / max(abs(v), 1e-3), self.params.collision_horizon, n)
-        if abs(w) > 1e-6:
-            xs = x + v / w * (np.sin(yaw + w * t) - math.sin(yaw))
-            ys = y - v / w * (np.cos(yaw + w * t) - math.cos(yaw))
-        else:
-            xs = x + v * t * math.cos(yaw)
-            ys = y + v * t * math.sin(yaw)
+        xs, ys = arc_positions(x, y, yaw, v, w, t)
         mx = np.floor((xs - cm.origin_x) / cm.resolution).astype(int)
         my = np.floor((ys - cm.origin_y) / cm.resolution).astype(int)
         inside = (mx >= 0) & (my >= 0) & (mx < cm.size_x) & (my < cm.size_y)
         if not inside.any():
             return False
         costs = cm.costs[my[inside], mx[inside]]
-        return bool(np.any((costs >= INSCRIBED_INFLATED_OBSTACLE) & (costs != 255)))
+        return bool(np.any((costs >= INSCRIBED_INFLATED_OBSTACLE) & (costs != NO_INFORMATION)))

@@ -16,7 +16,8 @@ import tf2_ros
 from geometry_msgs.msg import TransformStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 
-from nav_sim.inflation import LETHAL_OBSTACLE, InflationParams, inflate
+from hlp_common.costs import LETHAL_OBSTACLE
+from hlp_common.inflation import InflationParams, inflate
 
 
 class PointRobot:

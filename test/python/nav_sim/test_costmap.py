@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
+from hlp_common.inflation import InflationParams
 from nav_sim.costmap import CostmapParams, LocalCostmap, global_costmap, pad_footprint
 from nav_sim.grid import GridMap
-from nav_sim.inflation import InflationParams
 from nav_sim.raytrace import line_cells, line_flat_indices
 from nav_sim.robot import JACKAL_FOOTPRINT
 

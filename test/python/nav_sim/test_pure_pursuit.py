@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from nav_sim.costmap import CostmapSnapshot
+from hlp_common.costmap import Costmap
 from nav_sim.planners.protocol import PlannerInput
 from nav_sim.planners.pure_pursuit import PurePursuitPlanner
 from nav_sim.robot import JACKAL_FOOTPRINT
@@ -13,7 +13,7 @@ from nav_sim.robot import JACKAL_FOOTPRINT
 
 def make_input(plan, costs=None, pose=(0.0, 0.0, 0.0)):
     costs = np.zeros((120, 120), np.uint8) if costs is None else costs
-    cm = CostmapSnapshot(costs, 0.05, -3.0, -3.0)
+    cm = Costmap(costs, 0.05, -3.0, -3.0)
     goal = tuple(plan[-1])
     return PlannerInput(cm, pose, (0.0, 0.0), plan, goal, 0.0, JACKAL_FOOTPRINT)
 

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
+from hlp_common.costmap import Costmap
 from sac_inference.observation import (
-    Costmap,
     PolarSpec,
     build_observation,
     goal_bin,
@@ -126,20 +126,6 @@ def test_vector_scaling_and_clipping() -> None:
 def test_non_finite_inputs_are_rejected(pose, goal, velocity, words: str) -> None:
     with pytest.raises(ValueError, match=words):
         build_observation(empty_costmap(), pose, goal, velocity, SPEC)
-
-
-@pytest.mark.parametrize(
-    ("kwargs", "words"),
-    [
-        ({"costs": np.zeros((4, 4), dtype=np.int32), "resolution": 0.05, "origin_x": 0.0, "origin_y": 0.0}, "uint8"),
-        ({"costs": np.zeros((4, 4), dtype=np.uint8), "resolution": 0.0, "origin_x": 0.0, "origin_y": 0.0}, "resolution"),
-        ({"costs": np.zeros((4, 4), dtype=np.uint8), "resolution": 0.05, "origin_x": math.nan, "origin_y": 0.0}, "origin"),
-        ({"costs": np.zeros((0, 4), dtype=np.uint8), "resolution": 0.05, "origin_x": 0.0, "origin_y": 0.0}, "empty"),
-    ],
-)
-def test_invalid_costmaps_are_rejected(kwargs: dict, words: str) -> None:
-    with pytest.raises(ValueError, match=words):
-        Costmap(**kwargs)
 
 
 def test_invalid_spec_is_rejected() -> None:

@@ -21,10 +21,7 @@ from functools import lru_cache
 import numpy as np
 from scipy import ndimage
 
-FREE_SPACE = 0
-INSCRIBED_INFLATED_OBSTACLE = 253
-LETHAL_OBSTACLE = 254
-NO_INFORMATION = 255
+from hlp_common.costs import FREE_SPACE, INSCRIBED_INFLATED_OBSTACLE, LETHAL_OBSTACLE, NO_INFORMATION
 
 
 @dataclass(frozen=True)

@@ -5,10 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from nav_sim.inflation import (
-    INSCRIBED_INFLATED_OBSTACLE,
-    LETHAL_OBSTACLE,
-    NO_INFORMATION,
+from hlp_common.costs import INSCRIBED_INFLATED_OBSTACLE, LETHAL_OBSTACLE, NO_INFORMATION
+from hlp_common.inflation import (
     InflationParams,
     cost_of_distance,
     footprint_radii,
