@@ -18,15 +18,18 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+REPO_ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO_ROOT))
+# The fixed reference request and the loopback service setup are test support, not shipped code.
+sys.path.insert(0, str(REPO_ROOT / "test" / "support"))
 
 import numpy as np
 import torch
+from sac_test_support.reference_request import reference_costmap, reference_request
 
 from hlp_common.costmap import Costmap
 from sac_inference.observation import build_observation
 from sac_inference.policy import default_model_path, load_policy
-from sac_inference.reference_request import reference_costmap, reference_request
 from sac_inference.service_handler import SacCommandHandler
 
 
@@ -64,8 +67,9 @@ def bench_actor(model: Path, calls: int) -> None:
 
 def bench_round_trip(model: Path, calls: int) -> None:
     """Service round trip through rosmaster and the node process on loopback."""
+    from sac_test_support.ros_loopback import ServiceLoopback
+
     from sac_inference.generated_service import service_types
-    from sac_inference.ros_loopback import ServiceLoopback
 
     _, request_type, _ = service_types()
     ros_request = request_type(**vars(reference_request()))

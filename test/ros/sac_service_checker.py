@@ -7,17 +7,19 @@ import sys
 import unittest
 from pathlib import Path
 
+REPO_ROOT = Path(__file__).resolve().parents[2]
 try:
     import sac_inference  # noqa: F401
 except ImportError:
-    sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+    sys.path.insert(0, str(REPO_ROOT))
+sys.path.insert(0, str(REPO_ROOT / "test" / "support"))
 
 import rospy
 import rostest
+from sac_test_support.reference_request import reference_command, reference_request
 
 from sac_inference.generated_service import service_types
 from sac_inference.policy import load_policy
-from sac_inference.reference_request import reference_command, reference_request
 
 SacCommand, SacCommandRequest, _ = service_types()
 

@@ -1,4 +1,4 @@
-"""Shared fixtures of the sac_inference tests."""
+"""Shared fixtures of the sac_inference tests; the repository root and test/support on sys.path."""
 
 from __future__ import annotations
 
@@ -9,8 +9,9 @@ import pytest
 import torch
 
 REPO_ROOT = Path(__file__).resolve().parents[3]
-if str(REPO_ROOT) not in sys.path:
-    sys.path.insert(0, str(REPO_ROOT))
+for folder in (REPO_ROOT, REPO_ROOT / "test" / "support"):
+    if str(folder) not in sys.path:
+        sys.path.insert(0, str(folder))
 
 from sac_inference.env import EnvConfig
 from sac_inference.export import (

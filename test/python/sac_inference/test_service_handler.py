@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sac_test_support.reference_request import reference_command, reference_request
 
 from sac_inference.policy import load_policy
-from sac_inference.reference_request import reference_command, reference_request
 from sac_inference.service_handler import SacCommandHandler
 
 

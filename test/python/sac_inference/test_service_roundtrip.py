@@ -8,11 +8,11 @@ import shutil
 from pathlib import Path
 
 import pytest
+from sac_test_support.reference_request import reference_command, reference_request
+from sac_test_support.ros_loopback import ServiceLoopback
 
 from sac_inference.generated_service import service_types
 from sac_inference.policy import load_policy
-from sac_inference.reference_request import reference_command, reference_request
-from sac_inference.ros_loopback import ServiceLoopback
 
 pytestmark = pytest.mark.skipif(shutil.which("rosmaster") is None, reason="ROS 1 (rosmaster) not installed")
 

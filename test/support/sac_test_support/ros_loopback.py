@@ -24,7 +24,7 @@ from typing import Self
 
 from sac_inference.generated_service import service_types
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
+REPO_ROOT = Path(__file__).resolve().parents[3]
 NODE_SCRIPT = REPO_ROOT / "scripts" / "sac_service_node"
 SERVICE_NAME = "/sac_planner_service/sac_command"
 
