@@ -19,11 +19,10 @@ from typing import Any
 
 import numpy as np
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
-# The loader of scripts/check_dwa_reference (case decoding and comparison rules) lives with the tests that share it.
-sys.path.insert(0, str(REPO_ROOT / "test" / "python" / "dwa"))
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from dwa_test_support import load_check_module
+from dwa_reference.cases import default_fixture_path, load_dwa_core, make_planner, read_cases
+from dwa_reference.compare import same_command, same_cost
 
 
 def case_class(case: dict[str, Any]) -> str:
@@ -36,17 +35,16 @@ def case_class(case: dict[str, Any]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point."""
-    check = load_check_module()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("cases", nargs="?", type=Path, default=None, help="reference file (default: the shared set)")
     parser.add_argument("--repeats", type=int, default=7, help="timed cycles per case and pass (default 7)")
     parser.add_argument("--passes", type=int, default=3, help="passes through the whole set (default 3)")
     args = parser.parse_args(argv)
-    path = args.cases if args.cases is not None else check.default_fixture_path()
-    dwa_core = check.load_dwa_core()
+    path = args.cases if args.cases is not None else default_fixture_path()
+    dwa_core = load_dwa_core()
 
-    cases = list(check.read_cases(path))
-    planners = [check.make_planner(dwa_core, case) for case in cases]
+    cases = list(read_cases(path))
+    planners = [make_planner(dwa_core, case) for case in cases]
     plans = [np.asarray(case["plan"], dtype=float).reshape(-1, 3) for case in cases]
     samples: list[list[float]] = [[] for _ in cases]
     decisions_match = [True] * len(cases)
@@ -59,8 +57,8 @@ def main(argv: list[str] | None = None) -> int:
             expected = case["expected"]
             decisions_match[index] = decisions_match[index] and (
                 valid == expected["valid"]
-                and check.same_command(cmd, expected["cmd"])
-                and check.same_cost(cost, expected["cost"])
+                and same_command(cmd, expected["cmd"])
+                and same_cost(cost, expected["cost"])
             )
 
     ours: dict[str, list[float]] = defaultdict(list)

@@ -1,13 +1,9 @@
-"""Support for the DWA core tests: locating the fixtures and loading the module and the check command."""
+"""Support for the DWA core tests: locating the fixtures and the check command, importing the compiled module."""
 
 from __future__ import annotations
 
-import importlib.machinery
-import importlib.util
 import os
-import sys
 from pathlib import Path
-from types import ModuleType
 from typing import Any
 
 import pytest
@@ -24,17 +20,6 @@ def shared_dir() -> Path:
 def reference_cases_path() -> Path:
     """The DWA reference set."""
     return shared_dir() / "fixtures" / "dwa_reference" / "cases.jsonl"
-
-
-def load_check_module() -> ModuleType:
-    """scripts/check_dwa_reference loaded as a module (it has no .py suffix)."""
-    loader = importlib.machinery.SourceFileLoader("check_dwa_reference", str(CHECK_SCRIPT))
-    spec = importlib.util.spec_from_loader("check_dwa_reference", loader)
-    assert spec is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["check_dwa_reference"] = module
-    loader.exec_module(module)
-    return module
 
 
 def require_dwa_core() -> Any:

@@ -12,7 +12,10 @@ from typing import Any
 
 import numpy as np
 import pytest
-from dwa_test_support import load_check_module, reference_cases_path, require_dwa_core
+from dwa_test_support import reference_cases_path, require_dwa_core
+
+from dwa_reference import compare
+from dwa_reference.cases import make_planner
 
 # Cases where the reference itself is believed wrong; each stays failing under an expected-failure test.
 REFERENCE_BELIEVED_WRONG: dict[str, str] = {}
@@ -28,7 +31,6 @@ def _load_cases() -> list[Any]:
 
 
 CASES = _load_cases()
-check_module = load_check_module()
 
 
 def _require(case: dict[str, Any] | None) -> dict[str, Any]:
@@ -43,32 +45,31 @@ def test_reference_case(case: dict[str, Any] | None) -> None:
     dwa_core = require_dwa_core()
     case = _require(case)
     expected = case["expected"]
-    check = check_module
-    planner = check.make_planner(dwa_core, case)
+    planner = make_planner(dwa_core, case)
     assert planner.warnings == []
     plan = np.asarray(case["plan"], dtype=float).reshape(-1, 3)
     best = planner.find_best_path(case["pose"], case["velocity"], plan=plan, all_samples=True)
 
     assert best.valid == expected["valid"]
-    assert check.same_command(best.cmd, expected["cmd"]), (best.cmd, expected["cmd"])
-    assert check.same_cost(best.cost, expected["cost"]), (best.cost, expected["cost"])
+    assert compare.same_command(best.cmd, expected["cmd"]), (best.cmd, expected["cmd"])
+    assert compare.same_cost(best.cost, expected["cost"]), (best.cost, expected["cost"])
     if expected["samples"] is not None:
         samples = best.samples
         assert len(samples) == len(expected["samples"])
         reference = np.asarray(expected["samples"], dtype=float)
         assert np.array_equal(samples[:, :3].astype(np.float32), reference[:, :3].astype(np.float32))
         for ours, theirs in zip(samples[:, 3], reference[:, 3]):
-            assert check.same_cost(float(ours), float(theirs)), (ours, theirs)
+            assert compare.same_cost(float(ours), float(theirs)), (ours, theirs)
     if expected["samples_cmd"] is not None:
         assert len(best.sample_commands) == len(expected["samples_cmd"])
         for ours, theirs in zip(best.sample_commands, expected["samples_cmd"]):
             if theirs is None:
                 assert np.all(np.isnan(ours))
             else:
-                assert check.same_command(ours, theirs), (ours, theirs)
+                assert compare.same_command(ours, theirs), (ours, theirs)
     if expected["valid"]:
         assert len(best.trajectory) == expected["traj_points"]
-        assert check.same_command(best.trajectory[-1], expected["traj_end"])
+        assert compare.same_command(best.trajectory[-1], expected["traj_end"])
 
     # The normal search (early exits on) must decide exactly the same as the exhaustive one.
     fast = planner.find_best_path(case["pose"], case["velocity"], plan=plan, all_samples=False)
@@ -81,7 +82,7 @@ def test_reference_case(case: dict[str, Any] | None) -> None:
         reference_stop = expected["stop_rotate"]
         ours = planner.stop_rotate(case["pose"], case["velocity"])
         assert ours.ok == reference_stop["ok"]
-        assert check.same_command(ours.cmd, reference_stop["cmd"]), (ours.cmd, reference_stop["cmd"])
+        assert compare.same_command(ours.cmd, reference_stop["cmd"]), (ours.cmd, reference_stop["cmd"])
 
 
 if REFERENCE_BELIEVED_WRONG:
@@ -98,7 +99,7 @@ if REFERENCE_BELIEVED_WRONG:
         dwa_core = require_dwa_core()
         with reference_cases_path().open() as handle:
             case = next(c for c in map(json.loads, handle) if c["id"] == case_id)
-        assert check_module.check_case(dwa_core, case).matched
+        assert compare.check_case(dwa_core, case).matched
 
 
 def _position_reached_cases() -> list[Any]:
@@ -112,13 +113,13 @@ def test_full_cycle_uses_stop_rotate_when_position_reached(case: dict[str, Any] 
     """compute() on a fresh planner hands goal-reached states to stop/rotate with the reference's result."""
     dwa_core = require_dwa_core()
     case = _require(case)
-    planner = check_module.make_planner(dwa_core, case)
+    planner = make_planner(dwa_core, case)
     planner.set_plan(np.asarray(case["plan"], dtype=float).reshape(-1, 3))
     result = planner.compute(case["pose"], case["velocity"])
     reference_stop = case["expected"]["stop_rotate"]
     assert result.mode == "stop_rotate"
     assert result.valid == reference_stop["ok"]
-    assert check_module.same_command(result.cmd, reference_stop["cmd"]), (result.cmd, reference_stop["cmd"])
+    assert compare.same_command(result.cmd, reference_stop["cmd"]), (result.cmd, reference_stop["cmd"])
 
 
 def _cropped_cases() -> list[Any]:
@@ -139,15 +140,15 @@ def test_full_cycle_matches_reference_on_cropped_plans(case: dict[str, Any] | No
     dwa_core = require_dwa_core()
     case = _require(case)
     expected = case["expected"]
-    planner = check_module.make_planner(dwa_core, case)
+    planner = make_planner(dwa_core, case)
     plan = np.asarray(case["plan"], dtype=float).reshape(-1, 3)
     planner.set_plan(plan)
     result = planner.compute(case["pose"], case["velocity"])
     assert result.mode == "dwa"
     assert result.valid == expected["valid"], result.message
-    assert check_module.same_command(result.cmd, expected["cmd"])
+    assert compare.same_command(result.cmd, expected["cmd"])
     if result.valid:
-        assert check_module.same_cost(result.cost, expected["cost"])
+        assert compare.same_cost(result.cost, expected["cost"])
         assert np.array_equal(result.local_plan, plan)
     else:
         assert result.message != ""
