@@ -18,7 +18,9 @@ Private parameters: ``scenario`` (C1..C4, a scenario file, or ``barn:<i>``), ``s
 
 from __future__ import annotations
 
+import argparse
 import math
+import sys
 import threading
 import time
 from typing import Any
@@ -234,10 +236,19 @@ def build_simulation(params: dict[str, Any]) -> Simulation:
     return Simulation(episode)
 
 
-def main() -> int:
-    """Entry point of the ``nav_sim_bridge`` node."""
+def parse_arguments(argv: list[str]) -> argparse.Namespace:
+    """The node's command line, ROS remappings removed: only ``--help``; settings are private parameters."""
+    parser = argparse.ArgumentParser(
+        prog="nav_sim_bridge", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    return parser.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``nav_sim_bridge`` node; ``argv`` defaults to ``sys.argv``."""
     import rospy
 
+    parse_arguments(rospy.myargv(sys.argv if argv is None else argv)[1:])
     rospy.init_node("nav_sim_bridge")
     names = ("scenario", "seed", "real_time_factor", "publish_costmap", "map_frame", "odom_frame",
              "base_frame", "laser_frame", "freeze_on_outcome", "time_limit")

@@ -3,19 +3,21 @@
 # Ends with one line "N passed, N failed" over all kinds; exits non-zero on any failure.
 set -uo pipefail
 
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)"
 bash "$REPO/tools/setup.sh" || exit 1
 # shellcheck disable=SC1091
 source "$REPO/tools/env.sh"
+WS="$(bash "$REPO/tools/workspace_dir.sh" "$REPO")" || exit 1
+[ "${HLP_WORKSPACE:-}" = "$WS" ] || { echo "[test] tools/env.sh did not set up the workspace $WS"; exit 1; }
 
-RESULTS="$REPO/.ws/build/test_results"
+RESULTS="$WS/build/test_results"
 rm -rf "$RESULTS"
 mkdir -p "$RESULTS/hybrid_local_planner"
 
 echo "[test] gtest + rostest (catkin run_tests)"
-(cd "$REPO/.ws" && catkin_make --source src --build build run_tests -j1) > "$REPO/.ws/run_tests.log" 2>&1
+(cd "$WS" && catkin_make --source src --build build run_tests -j1) > "$WS/run_tests.log" 2>&1
 catkin_status=$?
-grep -E '^\[(ROSUNIT|ROSTEST)|RESULT:|\[  (PASSED|FAILED)  \]|FAILURE|ERROR\]' "$REPO/.ws/run_tests.log" | grep -v '^\s*$' | tail -n 40 || true
+grep -E '^\[(ROSUNIT|ROSTEST)|RESULT:|\[  (PASSED|FAILED)  \]|FAILURE|ERROR\]' "$WS/run_tests.log" | grep -v '^\s*$' | tail -n 40 || true
 
 echo "[test] pytest"
 export HLP_SHARED_DIR="${HLP_SHARED_DIR:-$REPO/../shared}"
@@ -35,6 +37,6 @@ done
 
 echo "[test] summary"
 extra=()
-[ "$catkin_status" -ne 0 ] && extra+=(--extra-failure "catkin run_tests exited with status $catkin_status (see .ws/run_tests.log)")
+[ "$catkin_status" -ne 0 ] && extra+=(--extra-failure "catkin run_tests exited with status $catkin_status (see $WS/run_tests.log)")
 [ "$pytest_status" -gt 1 ] && extra+=(--extra-failure "pytest exited with status $pytest_status")
 python "$REPO/tools/test_summary.py" "$RESULTS" "${extra[@]}"

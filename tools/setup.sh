@@ -3,15 +3,19 @@
 # a catkin workspace, and a build of the package with its tests. A second run with nothing
 # changed takes seconds.
 #
+# The venv is .venv in the clone; the catkin workspace is outside the clone (its folder is
+# printed by tools/workspace_dir.sh), its src/hybrid_local_planner a link to the clone. A
+# workspace left inside the clone by older versions of this setup (.ws) is removed.
+#
 # Environment:
+#   HLP_WORKSPACE_ROOT folder that holds the catkin workspaces (see tools/workspace_dir.sh)
 #   HLP_SKIP_APT=1     do not check or install Debian packages (you installed them yourself)
 #   HLP_JOBS=N         parallel build jobs (default: number of cores)
 #   HLP_SYSTEM_PYTHON  the interpreter Debian's ROS modules belong to (default /usr/bin/python3)
 set -Eeuo pipefail
 
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)"
 VENV="$REPO/.venv"
-WS="$REPO/.ws"
 SYSTEM_PYTHON="${HLP_SYSTEM_PYTHON:-/usr/bin/python3}"
 JOBS="${HLP_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 STEP="starting"
@@ -22,6 +26,12 @@ die() {
   [ -n "${2:-}" ] && printf '[setup] how to fix: %s\n' "$2" >&2
   exit 1
 }
+WS="$(bash "$REPO/tools/workspace_dir.sh" "$REPO")" || die "cannot choose the catkin workspace folder (see above)" \
+  "set HOME, or HLP_WORKSPACE_ROOT to an absolute folder outside the clone"
+case "$WS/" in
+  "$REPO/"*) die "the catkin workspace $WS would lie inside the clone $REPO" \
+    "set HLP_WORKSPACE_ROOT to a folder outside the clone: rosrun searches the package folder and would find the workspace inside it" ;;
+esac
 trap 'die "step \"$STEP\" exited with an error (see the output above)" "fix the cause shown above and run the same command again; setup resumes where it stopped"' ERR
 
 # --- 1. Debian packages -----------------------------------------------------------------------
@@ -83,7 +93,16 @@ STEP="Python import check"
 
 # --- 3. catkin workspace and build ------------------------------------------------------------
 STEP="catkin workspace"
+old_ws="$REPO/.ws"
+if [ -e "$old_ws" ] || [ -L "$old_ws" ]; then
+  say "removing $old_ws, the workspace older versions of this setup kept inside the clone (the new one: $WS)"
+  rm -rf "$old_ws"
+fi
 mkdir -p "$WS/src"
+case "$(cd "$WS" && pwd -P)/" in
+  "$REPO/"*) die "the catkin workspace $WS resolves to a folder inside the clone $REPO" \
+    "set HLP_WORKSPACE_ROOT to a folder outside the clone" ;;
+esac
 link="$WS/src/hybrid_local_planner"
 if [ "$(readlink "$link" 2>/dev/null)" != "$REPO" ]; then
   rm -rf "$link"
@@ -99,4 +118,4 @@ export PATH="$VENV/bin:$PATH"
     > "$WS/build.log" 2>&1 &&
   catkin_make --source src --build build -j"$JOBS" tests >> "$WS/build.log" 2>&1
 ) || { tail -n 60 "$WS/build.log" >&2; die "the catkin build failed (full log: $WS/build.log)" "fix the compiler error shown above"; }
-say "ready: source tools/env.sh to use the workspace"
+say "ready: source tools/env.sh to use the workspace ($WS)"

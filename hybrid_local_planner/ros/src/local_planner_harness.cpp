@@ -1,6 +1,7 @@
 #include "hybrid_local_planner/ros/local_planner_harness.h"
 
 #include <cmath>
+#include <sstream>
 
 #include <std_msgs/String.h>
 
@@ -14,6 +15,23 @@ const char* const kDefaultPlanner = "hybrid_local_planner/DWAPlannerROS";
 const double kDefaultControllerFrequency = 20.0;
 const double kErrorThrottle = 2.0;
 }  // namespace
+
+std::string LocalPlannerHarness::usage()
+{
+  std::ostringstream text;
+  text << "usage: rosrun hybrid_local_planner local_planner_harness [_parameter:=value ...]\n\n"
+       << "The control loop of move_base without global planning or recovery: loads a\n"
+       << "nav_core::BaseLocalPlanner plugin, owns the local costmap, takes the global plan from a\n"
+       << "topic and publishes cmd_vel every cycle (zero when it cannot plan).\n\n"
+       << "private parameters:\n"
+       << "  base_local_planner (string, default " << kDefaultPlanner << "): pluginlib name of the plugin\n"
+       << "  controller_frequency (double, default " << kDefaultControllerFrequency << " Hz): control loop rate\n"
+       << "  plan_topic (string, default plan): nav_msgs/Path topic of the global plan\n"
+       << "  local_costmap/...: parameters of the local costmap\n"
+       << "  <plugin name>/...: the plugin's own parameters\n\n"
+       << "topics: publishes cmd_vel (geometry_msgs/Twist) and ~state (std_msgs/String)\n";
+  return text.str();
+}
 
 LocalPlannerHarness::LocalPlannerHarness(tf2_ros::Buffer& tf)
   : tf_(tf)

@@ -43,6 +43,9 @@ public:
   explicit LocalPlannerHarness(tf2_ros::Buffer& tf);
   ~LocalPlannerHarness();
 
+  /** @brief The node's --help text: what it does, its parameters with their defaults, its topics. */
+  static std::string usage();
+
   /** @brief Run control cycles at controller_frequency until ROS shuts down. */
   void run();
 
