@@ -23,7 +23,7 @@ if [ -z "$root" ]; then
 fi
 case "$root" in
   /*) ;;
-  *) echo "HLP_WORKSPACE_ROOT must be an absolute path (got '$root')" >&2; exit 1 ;;
+  *) echo "the workspaces' folder '$root' (from HLP_WORKSPACE_ROOT, XDG_CACHE_HOME or HOME) is not an absolute path" >&2; exit 1 ;;
 esac
 hash="$(printf '%s' "$repo" | sha256sum | cut -c1-12)"
 printf '%s/%s-%s\n' "${root%/}" "${repo##*/}" "$hash"

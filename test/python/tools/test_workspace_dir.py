@@ -48,7 +48,7 @@ def test_root_and_cache_variables_move_it(tmp_path: Path) -> None:
 def test_a_relative_root_or_no_home_is_refused_with_the_reason() -> None:
     relative = workspace_dir(base_env(HOME="/h", HLP_WORKSPACE_ROOT="relative/dir"), "/a/clone")
     assert relative.returncode == 1
-    assert "HLP_WORKSPACE_ROOT must be an absolute path" in relative.stderr
+    assert "'relative/dir' (from HLP_WORKSPACE_ROOT, XDG_CACHE_HOME or HOME) is not an absolute path" in relative.stderr
     homeless = workspace_dir(base_env(), "/a/clone")
     assert homeless.returncode == 1
     assert "HOME" in homeless.stderr
