@@ -97,7 +97,10 @@ class BadInput(unittest.TestCase):
     def test_5_recovers_with_a_good_plan_then_stops_when_the_costmap_goes_stale(self) -> None:
         self.h.plan_pub.publish(fx.plan(poses=4))
         self.assertTrue(self.h.wait_for_state("running"), self.h.current_state())
-        self.assertEqual(self.h.latest_cmd().linear.x, 4.0)
+        # The state topic and cmd_vel are separate streams: wait for the cycle's command too.
+        self.assertTrue(self.h.wait_for(lambda: getattr(self.h.latest_cmd(), "linear", None) is not None
+                                        and self.h.latest_cmd().linear.x == 4.0),
+                        f"latest command {self.h.latest_cmd()}")
         # No new grid: after costmap_timeout the costmap is stale.
         self.h.stream_grid(None)
         self.assert_stopped_with("no current costmap")
