@@ -110,6 +110,7 @@ endif()
 add_library(hybrid_local_planner
   hybrid_local_planner/ros/src/dwa_planner_ros.cpp
   hybrid_local_planner/ros/src/dwa_parameters_ros.cpp
+  hybrid_local_planner/ros/src/local_planner_inputs.cpp
   hybrid_local_planner/ros/src/odometry_subscriber.cpp
   hybrid_local_planner/ros/src/ros_conversions.cpp)
 target_link_libraries(hybrid_local_planner hybrid_local_planner_core ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})

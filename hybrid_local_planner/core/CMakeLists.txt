@@ -21,7 +21,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_library(hybrid_local_planner_core STATIC
-  src/dwa/angles.cpp
+  src/geometry/angles.cpp
   src/dwa/dwa_planner.cpp
   src/dwa/local_planner.cpp
   src/dwa/map_grid.cpp
@@ -29,12 +29,22 @@ add_library(hybrid_local_planner_core STATIC
   src/dwa/obstacle_critic.cpp
   src/dwa/oscillation_critic.cpp
   src/dwa/parameters.cpp
-  src/dwa/plan_utils.cpp
+  src/geometry/plan_utils.cpp
   src/dwa/scored_sampling_planner.cpp
   src/dwa/stop_rotate_controller.cpp
   src/dwa/trajectory_generator.cpp
   src/dwa/twirling_critic.cpp
   src/dwa/velocity_samples.cpp
+  src/hybrid/blocked_filter.cpp
+  src/hybrid/classical_planner.cpp
+  src/hybrid/clearance.cpp
+  src/hybrid/hybrid_planner.cpp
+  src/hybrid/parameters.cpp
+  src/hybrid/progress_watchdog.cpp
+  src/hybrid/sac_command.cpp
+  src/hybrid/sac_goal.cpp
+  src/hybrid/sac_guard.cpp
+  src/hybrid/waypoints.cpp
 )
 target_include_directories(hybrid_local_planner_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,12 +1,14 @@
 #include <gtest/gtest.h>
 
 #include "hybrid_local_planner/dwa/map_grid.h"
-#include "hybrid_local_planner/dwa/plan_utils.h"
+#include "hybrid_local_planner/geometry/plan_utils.h"
 #include "test_support.h"
 
 namespace hybrid_local_planner {
 namespace dwa {
 namespace {
+
+using namespace ::hybrid_local_planner::geometry;  // NOLINT: the helpers under test
 
 using testing_support::TestCostmap;
 
@@ -114,6 +116,8 @@ TEST(PlanUtils, DensifyInsertsEvenlySpacedPoses) {
 namespace hybrid_local_planner {
 namespace dwa {
 namespace {
+
+using namespace ::hybrid_local_planner::geometry;  // NOLINT: the helpers under test
 
 /// Seeds as path mode picks them, with or without skipping far-off runs of inserted poses.
 std::vector<std::size_t> pathSeeds(const CostmapView& map, const Plan& plan, bool use_box) {

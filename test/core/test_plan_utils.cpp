@@ -2,13 +2,15 @@
 
 #include <cmath>
 
-#include "hybrid_local_planner/dwa/angles.h"
-#include "hybrid_local_planner/dwa/plan_utils.h"
+#include "hybrid_local_planner/geometry/angles.h"
+#include "hybrid_local_planner/geometry/plan_utils.h"
 #include "test_support.h"
 
 namespace hybrid_local_planner {
 namespace dwa {
 namespace {
+
+using namespace ::hybrid_local_planner::geometry;  // NOLINT: the helpers under test
 
 using testing_support::TestCostmap;
 

@@ -33,13 +33,12 @@ void DWAPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, costmap_2d
   costmap_ros_ = costmap_ros;
   ros::NodeHandle planner_nh("~/" + name);
   ros::NodeHandle root_nh("~");
-  global_plan_pub_ = planner_nh.advertise<nav_msgs::Path>("global_plan", 1);
-  local_plan_pub_ = planner_nh.advertise<nav_msgs::Path>("local_plan", 1);
+  plan_publisher_.reset(new PlanPublisher(planner_nh));
 
   private_params_ = readPrivateParameters(planner_nh, root_nh);
   for (const auto& warning : core_.setSimPeriod(private_params_.sim_period))
     ROS_WARN("DWAPlannerROS: %s", warning.c_str());
-  odometry_.reset(new OdometrySubscriber(private_params_.odom_topic));
+  inputs_.reset(new LocalPlannerInputs(tf_, costmap_ros_, private_params_.odom_topic));
   std::vector<std::string> warnings = renamedParameters(planner_nh);
   const std::vector<std::string> out_of_range = outOfRangeParameters(planner_nh);
   warnings.insert(warnings.end(), out_of_range.begin(), out_of_range.end());
@@ -57,7 +56,7 @@ void DWAPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, costmap_2d
       [this](DWAPlannerConfig& config, uint32_t level) { reconfigure(config, level); });
   initialized_ = true;
   ROS_INFO("DWAPlannerROS %s: control period %.3f s, odometry from %s", name_.c_str(), core_.simPeriod(),
-           odometry_->topic().c_str());
+           inputs_->odometry().topic().c_str());
 }
 
 void DWAPlannerROS::reconfigure(DWAPlannerConfig& config, uint32_t /*level*/)
@@ -85,38 +84,21 @@ bool DWAPlannerROS::setPlan(const std::vector<geometry_msgs::PoseStamped>& plan)
     return false;
   }
   std::lock_guard<std::mutex> lock(core_mutex_);
-  global_plan_ = plan;
-  dwa::Plan transformed;
   std::string error;
   // The core needs the plan in the costmap frame; each cycle re-expresses it.
-  if (!transformPlan(*tf_, plan, costmap_ros_->getGlobalFrameID(), transformed, error))
-    transformed.clear();
-  core_.setPlan(transformed);
+  core_.setPlan(inputs_->setPlan(plan, error));
   return true;
 }
 
-std::string DWAPlannerROS::prepareCycle(dwa::Pose2D& pose)
+std::string DWAPlannerROS::prepareCycle(CycleInputs& inputs)
 {
-  geometry_msgs::PoseStamped robot;
-  if (!costmap_ros_->getRobotPose(robot))
-    return "could not get the robot pose from the local costmap";
-  pose = toPose2D(robot);
-  dwa::Plan transformed;
-  std::string error;
-  if (!transformPlan(*tf_, global_plan_, costmap_ros_->getGlobalFrameID(), transformed, error))
+  const std::string error = inputs_->read(inputs);
+  if (!error.empty())
     return error;
-  core_.updateGlobalPlan(transformed);
-  core_.setCostmap(viewOf(*costmap_ros_->getCostmap()));
-  core_.setFootprint(toFootprint(costmap_ros_->getRobotFootprint()));
+  core_.updateGlobalPlan(inputs.plan);
+  core_.setCostmap(inputs.costmap);
+  core_.setFootprint(inputs.footprint);
   return "";
-}
-
-void DWAPlannerROS::publishPlans(const dwa::Plan& global, const std::vector<dwa::Float3>& local)
-{
-  const ros::Time now = ros::Time::now();
-  const std::string& frame = costmap_ros_->getGlobalFrameID();
-  global_plan_pub_.publish(toPath(global, frame, now));
-  local_plan_pub_.publish(toPath(local, frame, now));
 }
 
 bool DWAPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
@@ -128,29 +110,26 @@ bool DWAPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
     return false;
   }
   std::lock_guard<std::mutex> lock(core_mutex_);
-  dwa::Pose2D pose;
-  last_failure_ = prepareCycle(pose);
+  CycleInputs inputs;
+  last_failure_ = prepareCycle(inputs);
   if (!last_failure_.empty())
   {
     ROS_ERROR_THROTTLE(kThrottle, "DWAPlannerROS: %s", last_failure_.c_str());
     return false;
   }
-  if (!odometry_->received())
+  if (!inputs.odometry_received)
     ROS_WARN_THROTTLE(5.0, "DWAPlannerROS: no odometry on %s yet; planning from zero velocity",
-                      odometry_->topic().c_str());
-  const std::size_t plan_size_before = core_.globalPlan().size();
-  const dwa::CycleResult result = core_.computeVelocityCommands(pose, odometry_->velocity());
-  // prune_plan erases from the front of the stored plan: mirror it on the ROS plan.
-  const std::size_t pruned = plan_size_before - core_.globalPlan().size();
-  if (pruned > 0 && pruned <= global_plan_.size())
-    global_plan_.erase(global_plan_.begin(), global_plan_.begin() + pruned);
+                      inputs_->odometry().topic().c_str());
+  // prune_plan, when on, erases from the front of the core's plan; the core keeps track of it.
+  const dwa::CycleResult result = core_.computeVelocityCommands(inputs.pose, inputs.velocity);
 
+  const std::string frame = inputs_->globalFrame();
   if (result.mode == dwa::ControlMode::kStopRotate)
-    publishPlans({}, {});
+    plan_publisher_->publish({}, {}, frame);
   else if (result.valid)
-    publishPlans(result.local_plan, result.trajectory);
+    plan_publisher_->publish(result.local_plan, result.trajectory, frame);
   else
-    publishPlans(result.local_plan, {});
+    plan_publisher_->publish(result.local_plan, {}, frame);
 
   if (!result.valid)
   {
@@ -172,10 +151,10 @@ bool DWAPlannerROS::isGoalReached()
     return false;
   }
   std::lock_guard<std::mutex> lock(core_mutex_);
-  dwa::Pose2D pose;
-  if (!prepareCycle(pose).empty())
+  CycleInputs inputs;
+  if (!prepareCycle(inputs).empty())
     return false;
-  if (core_.isGoalReached(pose, odometry_->velocity()))
+  if (core_.isGoalReached(inputs.pose, inputs.velocity))
   {
     ROS_INFO_THROTTLE(kThrottle, "DWAPlannerROS: goal reached");
     return true;

@@ -31,7 +31,7 @@ void OdometrySubscriber::callback(const nav_msgs::Odometry::ConstPtr& msg)
   received_ = true;
 }
 
-dwa::Velocity2D OdometrySubscriber::velocity() const
+Velocity2D OdometrySubscriber::velocity() const
 {
   std::lock_guard<std::mutex> lock(mutex_);
   return velocity_;

@@ -37,18 +37,18 @@ CostmapView viewOf(const costmap_2d::Costmap2D& costmap)
   return view;
 }
 
-dwa::Pose2D toPose2D(const geometry_msgs::PoseStamped& pose)
+Pose2D toPose2D(const geometry_msgs::PoseStamped& pose)
 {
-  dwa::Pose2D out;
+  Pose2D out;
   out.x = pose.pose.position.x;
   out.y = pose.pose.position.y;
   out.yaw = tf2::getYaw(pose.pose.orientation);
   return out;
 }
 
-dwa::Footprint toFootprint(const std::vector<geometry_msgs::Point>& footprint)
+Footprint toFootprint(const std::vector<geometry_msgs::Point>& footprint)
 {
-  dwa::Footprint out;
+  Footprint out;
   out.reserve(footprint.size());
   for (const auto& p : footprint)
     out.push_back({ p.x, p.y });
@@ -56,7 +56,7 @@ dwa::Footprint toFootprint(const std::vector<geometry_msgs::Point>& footprint)
 }
 
 bool transformPlan(const tf2_ros::Buffer& tf, const std::vector<geometry_msgs::PoseStamped>& plan,
-                   const std::string& target_frame, dwa::Plan& out, std::string& error)
+                   const std::string& target_frame, Plan& out, std::string& error)
 {
   out.clear();
   if (plan.empty())
@@ -86,7 +86,7 @@ bool transformPlan(const tf2_ros::Buffer& tf, const std::vector<geometry_msgs::P
   return true;
 }
 
-nav_msgs::Path toPath(const dwa::Plan& plan, const std::string& frame, const ros::Time& stamp)
+nav_msgs::Path toPath(const Plan& plan, const std::string& frame, const ros::Time& stamp)
 {
   nav_msgs::Path path;
   path.header.frame_id = frame;

@@ -2,10 +2,12 @@
 
 #include <cmath>
 
-#include "hybrid_local_planner/dwa/angles.h"
+#include "hybrid_local_planner/geometry/angles.h"
 
 namespace hybrid_local_planner {
 namespace dwa {
+
+using geometry::yawThroughQuaternion;
 
 Float3 toPlannerPose(const Pose2D& pose) {
   return {static_cast<float>(pose.x), static_cast<float>(pose.y), static_cast<float>(yawThroughQuaternion(pose.yaw))};

@@ -1,12 +1,17 @@
 #include "hybrid_local_planner/dwa/local_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "hybrid_local_planner/dwa/plan_utils.h"
+#include "hybrid_local_planner/geometry/plan_utils.h"
 
 namespace hybrid_local_planner {
 namespace dwa {
+
+using geometry::cropPlanToWindow;
+using geometry::localWindowRadius;
+using geometry::prunePlan;
 namespace {
 
 bool finite3(double a, double b, double c) { return std::isfinite(a) && std::isfinite(b) && std::isfinite(c); }
@@ -71,8 +76,14 @@ std::vector<std::string> DwaLocalPlanner::setSimPeriod(double sim_period) {
 
 void DwaLocalPlanner::setPlan(const Plan& plan) {
   global_plan_ = plan;
+  pruned_count_ = 0;
   controller_.resetLatching();
   planner_.resetOscillationFlags();
+}
+
+void DwaLocalPlanner::updateGlobalPlan(const Plan& plan) {
+  const std::size_t skip = std::min(pruned_count_, plan.size());
+  global_plan_.assign(plan.begin() + static_cast<std::ptrdiff_t>(skip), plan.end());
 }
 
 std::string DwaLocalPlanner::checkInputs(const Pose2D& pose, const Velocity2D& velocity) const {
@@ -166,7 +177,7 @@ CycleResult DwaLocalPlanner::computeVelocityCommands(const Pose2D& pose, const V
     return result;
   }
   if (parameters().prune_plan) {
-    prunePlan(pose, local_plan, global_plan_);
+    pruned_count_ += prunePlan(pose, local_plan, global_plan_);
     if (local_plan.empty()) {
       result.message = "prune_plan erased every pose of the local plan (all are 1 m or more from the robot)";
       return result;

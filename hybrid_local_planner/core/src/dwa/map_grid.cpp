@@ -2,10 +2,14 @@
 
 #include <algorithm>
 
-#include "hybrid_local_planner/dwa/plan_utils.h"
+#include "hybrid_local_planner/geometry/plan_utils.h"
 
 namespace hybrid_local_planner {
 namespace dwa {
+
+using geometry::WorldBox;
+using geometry::costmapBox;
+using geometry::visitDensifiedPlan;
 
 namespace {
 

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hybrid_local_planner/dwa/line_cells.h"
+#include "hybrid_local_planner/geometry/line_cells.h"
 
 namespace hybrid_local_planner {
 namespace dwa {
+
+using geometry::visitLineCells;
 
 void ObstacleCritic::setScalingParams(double max_vel_trans, double max_scaling_factor, double scaling_speed) {
   max_vel_trans_ = max_vel_trans;

@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hybrid_local_planner/dwa/angles.h"
-#include "hybrid_local_planner/dwa/plan_utils.h"
+#include "hybrid_local_planner/geometry/angles.h"
+#include "hybrid_local_planner/geometry/plan_utils.h"
 
 namespace hybrid_local_planner {
 namespace dwa {
+
+using geometry::positionDistance;
+using geometry::shortestAngularDistance;
+using geometry::yawThroughQuaternion;
 namespace {
 
 double signOf(double value) { return value < 0.0 ? -1.0 : 1.0; }

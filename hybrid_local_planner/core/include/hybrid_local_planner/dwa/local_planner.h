@@ -93,13 +93,18 @@ class DwaLocalPlanner {
   void setPlan(const Plan& plan);
 
   /**
-   * Replaces the stored plan's poses without clearing the xy latch or the oscillation flags: for the same plan
-   * re-expressed in the costmap frame when the transform between the plan's frame and the costmap's has moved.
+   * Replaces the stored plan's poses without clearing the xy latch or the oscillation flags: for the plan given
+   * to setPlan re-expressed in the costmap frame when the transform between the plan's frame and the costmap's
+   * has moved. `plan` is the whole plan as set; the poses pruning has erased since setPlan are dropped from its
+   * front here, so a caller never tracks the pruning.
    */
-  void updateGlobalPlan(const Plan& plan) { global_plan_ = plan; }
+  void updateGlobalPlan(const Plan& plan);
 
   /// Stored global plan (pruning, when enabled, erases from its front).
   const Plan& globalPlan() const { return global_plan_; }
+
+  /// Poses prune_plan has erased from the front of the plan since setPlan.
+  std::size_t prunedPoseCount() const { return pruned_count_; }
 
   /// One control cycle from the robot pose and its odometry velocity.
   CycleResult computeVelocityCommands(const Pose2D& pose, const Velocity2D& velocity);
@@ -135,6 +140,7 @@ class DwaLocalPlanner {
   LatchedStopRotateController controller_;
   Footprint footprint_;
   Plan global_plan_;
+  std::size_t pruned_count_ = 0;
   std::vector<std::string> warnings_;
 };
 

@@ -30,7 +30,7 @@
 
 #include "hybrid_local_planner/dwa/local_planner.h"
 #include "hybrid_local_planner/ros/dwa_parameters_ros.h"
-#include "hybrid_local_planner/ros/odometry_subscriber.h"
+#include "hybrid_local_planner/ros/local_planner_inputs.h"
 
 namespace hybrid_local_planner
 {
@@ -70,18 +70,16 @@ public:
 
 private:
   void reconfigure(DWAPlannerConfig& config, uint32_t level);
-  /** Update the core's costmap, footprint and plan (in the costmap frame); "" or the reason it failed. */
-  std::string prepareCycle(dwa::Pose2D& pose);
-  void publishPlans(const dwa::Plan& global, const std::vector<dwa::Float3>& local);
+  /** Read the cycle's inputs and hand costmap, footprint and plan to the core; "" or the reason it failed. */
+  std::string prepareCycle(CycleInputs& inputs);
 
   bool initialized_;
   std::string name_;
   tf2_ros::Buffer* tf_;
   costmap_2d::Costmap2DROS* costmap_ros_;
-  ros::Publisher global_plan_pub_;
-  ros::Publisher local_plan_pub_;
   ros::Publisher parameter_warnings_pub_;
-  std::unique_ptr<OdometrySubscriber> odometry_;
+  std::unique_ptr<LocalPlannerInputs> inputs_;
+  std::unique_ptr<PlanPublisher> plan_publisher_;
   std::unique_ptr<dynamic_reconfigure::Server<DWAPlannerConfig>> reconfigure_server_;
   DWAPlannerConfig default_config_;
   bool have_default_config_;
@@ -89,7 +87,6 @@ private:
 
   std::mutex core_mutex_;
   dwa::DwaLocalPlanner core_;
-  std::vector<geometry_msgs::PoseStamped> global_plan_;
   std::string last_failure_;
 };
 }  // namespace hybrid_local_planner

@@ -11,7 +11,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
-#include "hybrid_local_planner/dwa/types.h"
+#include "hybrid_local_planner/types.h"
 
 namespace hybrid_local_planner
 {
@@ -31,7 +31,7 @@ public:
   void setTopic(const std::string& topic);
 
   /** @brief The newest twist in the robot frame (zero before the first message). */
-  dwa::Velocity2D velocity() const;
+  Velocity2D velocity() const;
 
   /** @brief Whether a usable message has arrived. */
   bool received() const;
@@ -44,7 +44,7 @@ private:
 
   ros::Subscriber sub_;
   mutable std::mutex mutex_;
-  dwa::Velocity2D velocity_;
+  Velocity2D velocity_;
   bool received_ = false;
 };
 }  // namespace hybrid_local_planner

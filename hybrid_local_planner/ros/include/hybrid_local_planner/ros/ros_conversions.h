@@ -17,6 +17,7 @@
 
 #include "hybrid_local_planner/costmap_view.h"
 #include "hybrid_local_planner/dwa/types.h"
+#include "hybrid_local_planner/types.h"
 
 namespace hybrid_local_planner
 {
@@ -24,10 +25,10 @@ namespace hybrid_local_planner
 CostmapView viewOf(const costmap_2d::Costmap2D& costmap);
 
 /** @brief (x, y, yaw) of a stamped pose. */
-dwa::Pose2D toPose2D(const geometry_msgs::PoseStamped& pose);
+Pose2D toPose2D(const geometry_msgs::PoseStamped& pose);
 
 /** @brief The footprint polygon as core points. */
-dwa::Footprint toFootprint(const std::vector<geometry_msgs::Point>& footprint);
+Footprint toFootprint(const std::vector<geometry_msgs::Point>& footprint);
 
 /**
  * @brief Express a plan in another frame, as base_local_planner's transformGlobalPlan looks the
@@ -36,10 +37,10 @@ dwa::Footprint toFootprint(const std::vector<geometry_msgs::Point>& footprint);
  * @return false on a tf error (lookup, connectivity or extrapolation) or an empty plan.
  */
 bool transformPlan(const tf2_ros::Buffer& tf, const std::vector<geometry_msgs::PoseStamped>& plan,
-                   const std::string& target_frame, dwa::Plan& out, std::string& error);
+                   const std::string& target_frame, Plan& out, std::string& error);
 
 /** @brief A nav_msgs/Path of plan poses in `frame`. */
-nav_msgs::Path toPath(const dwa::Plan& plan, const std::string& frame, const ros::Time& stamp);
+nav_msgs::Path toPath(const Plan& plan, const std::string& frame, const ros::Time& stamp);
 
 /** @brief A nav_msgs/Path of trajectory points (x, y, theta) in `frame`. */
 nav_msgs::Path toPath(const std::vector<dwa::Float3>& points, const std::string& frame, const ros::Time& stamp);

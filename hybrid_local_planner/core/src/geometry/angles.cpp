@@ -1,9 +1,9 @@
-#include "hybrid_local_planner/dwa/angles.h"
+#include "hybrid_local_planner/geometry/angles.h"
 
 #include <cmath>
 
 namespace hybrid_local_planner {
-namespace dwa {
+namespace geometry {
 
 double normalizeAnglePositive(double angle) {
   const double two_pi = 2.0 * M_PI;
@@ -25,5 +25,5 @@ double yawThroughQuaternion(double yaw) {
   return std::atan2(2.0 * (qw * qz), qw * qw - qz * qz);
 }
 
-}  // namespace dwa
+}  // namespace geometry
 }  // namespace hybrid_local_planner

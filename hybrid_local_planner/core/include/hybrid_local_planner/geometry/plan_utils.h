@@ -4,10 +4,10 @@
 #include <cstddef>
 
 #include "hybrid_local_planner/costmap_view.h"
-#include "hybrid_local_planner/dwa/types.h"
+#include "hybrid_local_planner/types.h"
 
 namespace hybrid_local_planner {
-namespace dwa {
+namespace geometry {
 
 /// Radius of the local window used to crop the plan: half the larger side of the costmap (m).
 double localWindowRadius(const CostmapView& costmap);
@@ -153,5 +153,5 @@ Plan densifyPlan(const Plan& plan, double resolution);
 /// Euclidean distance between the robot position and a plan pose (m).
 double positionDistance(const Pose2D& robot, const PlanPose& pose);
 
-}  // namespace dwa
+}  // namespace geometry
 }  // namespace hybrid_local_planner

@@ -3,7 +3,7 @@
 #include <cstdlib>
 
 namespace hybrid_local_planner {
-namespace dwa {
+namespace geometry {
 
 /**
  * Visits the cells of the Bresenham line from (x0, y0) to (x1, y1), both ends included, in order;
@@ -44,5 +44,5 @@ bool visitLineCells(int x0, int y0, int x1, int y1, Visitor&& visit) {
   return true;
 }
 
-}  // namespace dwa
+}  // namespace geometry
 }  // namespace hybrid_local_planner

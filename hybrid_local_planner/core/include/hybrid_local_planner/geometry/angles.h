@@ -1,7 +1,7 @@
 #pragma once
 
 namespace hybrid_local_planner {
-namespace dwa {
+namespace geometry {
 
 /// Maps an angle to [0, 2π).
 double normalizeAnglePositive(double angle);
@@ -19,5 +19,5 @@ double shortestAngularDistance(double from, double to);
  */
 double yawThroughQuaternion(double yaw);
 
-}  // namespace dwa
+}  // namespace geometry
 }  // namespace hybrid_local_planner

@@ -1,10 +1,10 @@
-#include "hybrid_local_planner/dwa/plan_utils.h"
+#include "hybrid_local_planner/geometry/plan_utils.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace hybrid_local_planner {
-namespace dwa {
+namespace geometry {
 
 double localWindowRadius(const CostmapView& costmap) {
   return std::max(costmap.size_x * costmap.resolution / 2.0, costmap.size_y * costmap.resolution / 2.0);
@@ -72,5 +72,5 @@ double positionDistance(const Pose2D& robot, const PlanPose& pose) {
   return std::hypot(pose.x - robot.x, pose.y - robot.y);
 }
 
-}  // namespace dwa
+}  // namespace geometry
 }  // namespace hybrid_local_planner

@@ -1,0 +1,140 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace hybrid_local_planner {
+namespace hybrid {
+
+/// Which planner may drive.
+enum class PlannerMode {
+  /// The paper's switching: DWA while the filtered path is clear, SAC while it is blocked.
+  kHybrid,
+  /// DWA always; SAC is not asked.
+  kDwa,
+  /// SAC always, with the same waypoints and goal choice as the hybrid; DWA still runs for the goal handling.
+  kSac,
+};
+
+/// How the SAC goal is picked among the waypoints.
+enum class SacGoalRule {
+  /// The seed's rule: the first waypoint whose cell is not blocked.
+  kFirstFree,
+  /// The first free waypoint beyond the first blocked stretch of the clearance path (kFirstFree when clear).
+  kFirstFreeAfterBlocked,
+};
+
+/// What replaces a SAC command that the rollout check finds entering a blocked cell.
+enum class GuardReplacement {
+  /// DWA's command of the same cycle (a stop when DWA has none).
+  kDwa,
+  /// Zero velocity.
+  kStop,
+};
+
+/**
+ * The hybrid's own parameters (DWA's are dwa::DwaParameters). Names, defaults and ranges are those of
+ * parameterDescriptors(); validateParameters() enforces the ranges.
+ */
+struct HybridParameters {
+  /// Which planner may drive: hybrid (switching), dwa or sac (forced).
+  PlannerMode mode = PlannerMode::kHybrid;
+  /// Number of waypoints taken from the plan. Range [1, 64].
+  int num_waypoints = 8;
+  /// Arc length between waypoints (m); 0 = automatic: local window radius / num_waypoints, so that the waypoints
+  /// span the plan inside the local window (0.375 m on a 6 x 6 m costmap). Range [0, 10].
+  double waypoint_spacing = 0.0;
+  /// A traced cell blocks the path when its cost is at least this (253: inscribed). Range [1, 254].
+  int clearance_cost_threshold = 253;
+  /// Unknown cells (255) block the path and cannot hold the SAC goal.
+  bool unknown_is_blocked = false;
+  /// Number of recent clearance verdicts the filter keeps (n). Range [1, 100].
+  int filter_window = 3;
+  /// The filtered path is blocked when the blocked fraction of the window reaches this (tau). Range [0.01, 1].
+  double filter_threshold = 1.0;
+  /// How the SAC goal is picked among the waypoints.
+  SacGoalRule sac_goal_rule = SacGoalRule::kFirstFree;
+  /// Time from the start of the cycle until which the SAC answer is awaited (s). Range [0.001, 10].
+  double sac_timeout = 0.025;
+  /// Simulate the (clamped) SAC command over guard_horizon on the costmap and replace it when the robot centre
+  /// would enter a blocked cell.
+  bool guard_rollout = false;
+  /// Horizon of the rollout check (s). Range [0.05, 5].
+  double guard_horizon = 1.0;
+  /// What replaces a SAC command that fails the rollout check.
+  GuardReplacement guard_replacement = GuardReplacement::kDwa;
+  /// Let SAC drive when DWA drives and the robot makes no progress along the plan for stuck_timeout.
+  bool progress_watchdog = false;
+  /// Time without progress along the plan after which the watchdog lets SAC drive (s). Range [0.5, 120].
+  double stuck_timeout = 5.0;
+  /// Decrease of the remaining plan length that counts as progress (m). Range [0.01, 5].
+  double progress_distance = 0.2;
+};
+
+/// Kind of value a hybrid parameter holds.
+enum class ParameterType {
+  /// Real number.
+  kDouble,
+  /// Integer.
+  kInt,
+  /// true / false.
+  kBool,
+  /// One of a list of names; stored as the index into `choices`.
+  kChoice,
+};
+
+/// Name, type, range, choices and meaning of one hybrid parameter, for validation, bindings and documentation.
+struct ParameterDescriptor {
+  /// Parameter name (ROS parameter and Python key).
+  std::string name;
+  /// Value type.
+  ParameterType type;
+  /// Smallest allowed value (kDouble, kInt).
+  double min;
+  /// Largest allowed value (kDouble, kInt).
+  double max;
+  /// Names of the choices (kChoice), in index order.
+  std::vector<std::string> choices;
+  /// dynamic_reconfigure group: "mode", "waypoints", "clearance", "filter", "sac", "guard" or "watchdog".
+  std::string group;
+  /// One-line meaning.
+  std::string meaning;
+};
+
+/// Every hybrid parameter, grouped.
+const std::vector<ParameterDescriptor>& parameterDescriptors();
+
+/// Finds a parameter by name; nullptr when there is none.
+const ParameterDescriptor* findParameter(const std::string& name);
+
+/// Reads a parameter as a double (bools 0/1, choices their index); throws std::invalid_argument for an unknown name.
+double getParameter(const HybridParameters& params, const std::string& name);
+
+/// Writes a parameter from a double (ints truncated, bools value != 0, choices the index); no range check.
+/// Throws std::invalid_argument for an unknown name.
+void setParameter(HybridParameters& params, const std::string& name, double value);
+
+/// Index of `choice` among the descriptor's choices; -1 when it is not one of them.
+int choiceIndex(const ParameterDescriptor& descriptor, const std::string& choice);
+
+/// Name of a choice parameter's value ("hybrid", "first_free", ...); throws std::invalid_argument when `name` is
+/// not a choice parameter.
+std::string choiceName(const HybridParameters& params, const std::string& name);
+
+/**
+ * Brings every value into its range and returns one warning per changed value, naming it, its value and what
+ * it became. NaN becomes the default; a choice index out of range becomes the default.
+ */
+std::vector<std::string> validateParameters(HybridParameters& params);
+
+/// "hybrid", "dwa" or "sac".
+const char* plannerModeName(PlannerMode mode);
+
+/// "first_free" or "first_free_after_blocked".
+const char* sacGoalRuleName(SacGoalRule rule);
+
+/// "dwa" or "stop".
+const char* guardReplacementName(GuardReplacement replacement);
+
+}  // namespace hybrid
+}  // namespace hybrid_local_planner
