@@ -141,6 +141,7 @@ catkin_install_python(PROGRAMS scripts/check_dwa_reference scripts/nav_sim scrip
 # ---------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(Threads REQUIRED)
 
   if(HLP_USE_COMPAT)
     catkin_add_gtest(test_compat
@@ -152,6 +153,10 @@ if(CATKIN_ENABLE_TESTING)
   file(GLOB HLP_CORE_TEST_SOURCES CONFIGURE_DEPENDS test/core/*.cpp)
   catkin_add_gtest(test_dwa_core ${HLP_CORE_TEST_SOURCES})
   target_link_libraries(test_dwa_core hybrid_local_planner_core ${GTEST_MAIN_LIBRARIES})
+
+  file(GLOB HLP_HYBRID_TEST_SOURCES CONFIGURE_DEPENDS test/hybrid/*.cpp)
+  catkin_add_gtest(test_hybrid_core ${HLP_HYBRID_TEST_SOURCES})
+  target_link_libraries(test_hybrid_core hybrid_local_planner_core ${GTEST_MAIN_LIBRARIES} Threads::Threads)
 
   catkin_add_gtest(test_plugin_discovery test/ros/test_plugin_discovery.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

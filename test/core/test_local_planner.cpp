@@ -127,6 +127,35 @@ TEST_F(LocalPlannerTest, PrunePlanErasesPosesBehind) {
   EXPECT_EQ(planner_.globalPlan().size(), 71u - 13u);
 }
 
+TEST_F(LocalPlannerTest, PruningSurvivesThePlanBeingReExpressed) {
+  DwaParameters p;
+  p.prune_plan = true;
+  planner_.setParameters(p);
+  const Plan full = straightPlan(0.0, 3.5, 2.0, 0.05);
+  planner_.setPlan(full);
+  ASSERT_TRUE(planner_.computeVelocityCommands({1.6, 2.0, 0.0}, {0.0, 0.0, 0.0}).valid);
+  EXPECT_EQ(planner_.prunedPoseCount(), 13u);
+  // The adapter hands the whole plan again each cycle, re-expressed in the costmap frame (here shifted by 1 cm
+  // in y); the core drops what it pruned.
+  Plan shifted = full;
+  for (PlanPose& pose : shifted) {
+    pose.y += 0.01;
+  }
+  planner_.updateGlobalPlan(shifted);
+  ASSERT_EQ(planner_.globalPlan().size(), 71u - 13u);
+  EXPECT_NEAR(planner_.globalPlan().front().x, 0.65, 1e-9);
+  EXPECT_NEAR(planner_.globalPlan().front().y, 2.01, 1e-12);
+  // Pruning goes on from there: at x = 1.82 four more poses (0.65 .. 0.8) are 1 m or more away.
+  ASSERT_TRUE(planner_.computeVelocityCommands({1.82, 2.01, 0.0}, {0.0, 0.0, 0.0}).valid);
+  EXPECT_EQ(planner_.prunedPoseCount(), 17u);
+  planner_.updateGlobalPlan(shifted);
+  EXPECT_EQ(planner_.globalPlan().size(), 71u - 17u);
+  // A new plan starts the count over.
+  planner_.setPlan(full);
+  EXPECT_EQ(planner_.prunedPoseCount(), 0u);
+  EXPECT_EQ(planner_.globalPlan().size(), 71u);
+}
+
 TEST_F(LocalPlannerTest, SetPlanResetsOscillationFlags) {
   // Forward then backward winners set forward_neg_only (driven through the planner with a reversing robot).
   DwaParameters p;
