@@ -69,9 +69,10 @@ add_subdirectory(hybrid_local_planner/core)
 # catkin already found Python3 (interpreter only); pybind11 then needs its development part too.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 set(DWA_CORE_PYTHON_OUTPUT_DIR "${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}" CACHE PATH
-  "Directory the dwa_core module is written to" FORCE)
+  "Directory the hlp_core module and dwa_core.py are written to" FORCE)
 add_subdirectory(hybrid_local_planner/python)
-install(TARGETS dwa_core LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
+install(TARGETS hlp_core LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
+install(FILES hybrid_local_planner/python/dwa_core.py DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
 
 include_directories(hybrid_local_planner/ros/include)
 # The real costmap_2d headers do not build cleanly under -Wextra: take them as system headers.
@@ -162,7 +163,7 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_plugin_discovery hybrid_local_planner_ros ${catkin_LIBRARIES})
 
-  add_dependencies(tests hybrid_local_planner_test_plugins local_planner_harness hybrid_local_planner dwa_core)
+  add_dependencies(tests hybrid_local_planner_test_plugins local_planner_harness hybrid_local_planner hlp_core)
 
   add_rostest(test/ros/harness_unknown_plugin.test)
   add_rostest(test/ros/nav_sim_bridge.test)

@@ -337,7 +337,8 @@ void HybridPlanner::choose(HybridDecision& d) {
   } else {
     d.driver = Driver::kStop;
     d.valid = false;
-    if (d.reason != ModeReason::kSacFallback) {
+    // No waypoints and a SAC fallback keep their reason, which says more; the others become "no command".
+    if (d.reason != ModeReason::kSacFallback && d.reason != ModeReason::kNoWaypoints) {
       d.reason = ModeReason::kNoCommand;
     }
     why << "; DWA has no command: " << d.dwa.message;

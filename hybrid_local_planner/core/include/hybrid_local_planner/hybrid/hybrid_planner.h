@@ -58,7 +58,7 @@ enum class ModeReason {
   kNoWaypoints,
   /// The cycle's inputs are unusable (NaN pose or velocity, no costmap, no plan): zero velocity.
   kBadInput,
-  /// The chosen planner produced no command: zero velocity.
+  /// The chosen planner produced no command: zero velocity (kNoWaypoints and kSacFallback keep their reason).
   kNoCommand,
 };
 

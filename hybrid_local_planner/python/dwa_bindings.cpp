@@ -1,4 +1,4 @@
-// Python bindings of the DWA core: module dwa_core.
+// Python bindings of the DWA core: submodule hlp_core.dwa (also importable as dwa_core).
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -15,43 +15,27 @@
 #include "hybrid_local_planner/costmap_view.h"
 #include "hybrid_local_planner/dwa/local_planner.h"
 #include "hybrid_local_planner/dwa/parameters.h"
+#include "conversions.h"
+#include "module_parts.h"
 
 namespace py = pybind11;
 namespace dwa = hybrid_local_planner::dwa;
+namespace bindings = hybrid_local_planner::bindings;
 using hybrid_local_planner::CostmapView;
 
 namespace {
 
-/// Reads one parameter value of the right type from a Python object; ValueError naming the key otherwise.
-double parameterValue(const std::string& key, const dwa::ParameterDescriptor& d, const py::handle& value) {
-  const bool is_bool = py::isinstance<py::bool_>(value) ||
-                       std::string(py::str(value.get_type().attr("__name__"))).rfind("bool", 0) == 0;
+/// The value kind of a DWA parameter.
+bindings::ValueKind kindOf(const dwa::ParameterDescriptor& d) {
   switch (d.type) {
     case dwa::ParameterType::kBool:
-      if (!is_bool) {
-        throw py::value_error("DWA parameter '" + key + "' must be a bool, got " +
-                              std::string(py::repr(value)));
-      }
-      return value.cast<bool>() ? 1.0 : 0.0;
-    case dwa::ParameterType::kInt: {
-      if (!is_bool && PyIndex_Check(value.ptr())) {
-        return static_cast<double>(value.cast<long long>());
-      }
-      if (!is_bool && py::isinstance<py::float_>(value)) {
-        const double v = value.cast<double>();
-        if (std::isfinite(v) && v == std::floor(v)) {
-          return v;
-        }
-      }
-      throw py::value_error("DWA parameter '" + key + "' must be an integer, got " + std::string(py::repr(value)));
-    }
+      return bindings::ValueKind::kBool;
+    case dwa::ParameterType::kInt:
+      return bindings::ValueKind::kInt;
     case dwa::ParameterType::kDouble:
-      if (is_bool || !PyNumber_Check(value.ptr())) {
-        throw py::value_error("DWA parameter '" + key + "' must be a number, got " + std::string(py::repr(value)));
-      }
-      return value.cast<double>();
+      break;
   }
-  return 0.0;
+  return bindings::ValueKind::kDouble;
 }
 
 dwa::DwaParameters parametersFromDict(const py::dict& values) {
@@ -65,7 +49,7 @@ dwa::DwaParameters parametersFromDict(const py::dict& values) {
     if (d == nullptr) {
       throw py::value_error("unknown DWA parameter '" + key + "'");
     }
-    const double v = parameterValue(key, *d, item.second);
+    const double v = bindings::typedValue("DWA parameter '" + key + "'", kindOf(*d), item.second);
     if (d->type == dwa::ParameterType::kInt && (v > 2147483647.0 || v < -2147483648.0)) {
       throw py::value_error("DWA parameter '" + key + "' = " + std::string(py::repr(item.second)) +
                             " does not fit a 32-bit integer");
@@ -94,65 +78,12 @@ py::dict parametersToDict(const dwa::DwaParameters& params) {
   return out;
 }
 
-std::array<double, 3> triple(const py::handle& obj, const char* what) {
-  std::vector<double> values;
-  try {
-    values = obj.cast<std::vector<double>>();
-  } catch (const py::cast_error&) {
-    throw py::value_error(std::string(what) + " must be a sequence of three numbers");
-  }
-  if (values.size() != 3) {
-    throw py::value_error(std::string(what) + " must have three values, got " + std::to_string(values.size()));
-  }
-  return {values[0], values[1], values[2]};
-}
+using bindings::planFrom;
+using bindings::poseFrom;
+using bindings::velocityFrom;
+using bindings::velocityTuple;
 
-dwa::Pose2D poseFrom(const py::handle& obj) {
-  const auto v = triple(obj, "pose (x, y, yaw)");
-  return {v[0], v[1], v[2]};
-}
-
-dwa::Velocity2D velocityFrom(const py::handle& obj) {
-  const auto v = triple(obj, "velocity (vx, vy, vth)");
-  return {v[0], v[1], v[2]};
-}
-
-dwa::Plan planFrom(const py::handle& obj) {
-  py::array_t<double, py::array::c_style | py::array::forcecast> array;
-  try {
-    array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
-  } catch (const py::error_already_set&) {
-    array = {};
-  }
-  if (!array) {
-    throw py::value_error("plan must be an array of shape (N, 3) with rows [x, y, yaw]");
-  }
-  if (array.size() == 0) {
-    return {};
-  }
-  if (array.ndim() != 2 || array.shape(1) != 3) {
-    throw py::value_error("plan must be an array of shape (N, 3) with rows [x, y, yaw]");
-  }
-  dwa::Plan plan(static_cast<std::size_t>(array.shape(0)));
-  auto r = array.unchecked<2>();
-  for (py::ssize_t i = 0; i < array.shape(0); ++i) {
-    plan[static_cast<std::size_t>(i)] = {r(i, 0), r(i, 1), r(i, 2)};
-  }
-  return plan;
-}
-
-py::array_t<double> pointsArray(const std::vector<dwa::Float3>& points) {
-  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), static_cast<py::ssize_t>(3)});
-  auto w = out.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    for (int k = 0; k < 3; ++k) {
-      w(static_cast<py::ssize_t>(i), k) = points[i][static_cast<std::size_t>(k)];
-    }
-  }
-  return out;
-}
-
-py::tuple velocityTuple(const dwa::Velocity2D& v) { return py::make_tuple(v.vx, v.vy, v.vth); }
+py::array_t<double> pointsArray(const std::vector<dwa::Float3>& points) { return bindings::tripleArray(points); }
 
 /// Result of DWAPlanner.compute.
 struct ComputeResult {
@@ -195,54 +126,11 @@ class PyDwaPlanner {
   double simPeriod() const { return planner_->simPeriod(); }
 
   void setCostmap(const py::handle& costs_obj, double resolution, double origin_x, double origin_y) {
-    py::array_t<std::uint8_t, py::array::c_style> costs;
-    try {
-      costs = py::array_t<std::uint8_t, py::array::c_style>::ensure(costs_obj);
-    } catch (const py::error_already_set&) {
-      costs = {};
-    }
-    py::array raw = py::array::ensure(costs_obj);
-    if (!raw || !raw.dtype().is(py::dtype::of<std::uint8_t>())) {
-      throw py::value_error("costmap must be a numpy uint8 array of shape (size_y, size_x)");
-    }
-    if (!costs || costs.ndim() != 2 || costs.shape(0) == 0 || costs.shape(1) == 0) {
-      throw py::value_error("costmap must be a non-empty 2-D uint8 array of shape (size_y, size_x)");
-    }
-    if (!(std::isfinite(resolution) && resolution > 0.0)) {
-      throw py::value_error("costmap resolution must be positive and finite, got " + std::to_string(resolution));
-    }
-    if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
-      throw py::value_error("costmap origin must be finite");
-    }
-    cells_.assign(costs.data(), costs.data() + costs.size());
-    CostmapView view;
-    view.size_y = static_cast<unsigned int>(costs.shape(0));
-    view.size_x = static_cast<unsigned int>(costs.shape(1));
-    view.resolution = resolution;
-    view.origin_x = origin_x;
-    view.origin_y = origin_y;
-    view.data = cells_.data();
-    planner_->setCostmap(view);
+    costmap_.assign(costs_obj, resolution, origin_x, origin_y);
+    planner_->setCostmap(costmap_.view);
   }
 
-  void setFootprint(const py::handle& obj) {
-    py::array_t<double, py::array::c_style | py::array::forcecast> array =
-        py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
-    if (!array) {
-      throw py::value_error("footprint must be an array of shape (N, 2)");
-    }
-    dwa::Footprint footprint;
-    if (array.size() != 0) {
-      if (array.ndim() != 2 || array.shape(1) != 2) {
-        throw py::value_error("footprint must be an array of shape (N, 2)");
-      }
-      auto r = array.unchecked<2>();
-      for (py::ssize_t i = 0; i < array.shape(0); ++i) {
-        footprint.push_back({r(i, 0), r(i, 1)});
-      }
-    }
-    planner_->setFootprint(footprint);
-  }
+  void setFootprint(const py::handle& obj) { planner_->setFootprint(bindings::footprintFrom(obj)); }
 
   void setPlan(const py::handle& obj) { planner_->setPlan(planFrom(obj)); }
 
@@ -341,16 +229,7 @@ class PyDwaPlanner {
  private:
   const dwa::Footprint& footprint() const { return planner_->footprint(); }
 
-  static py::array_t<double> planArray(const dwa::Plan& plan) {
-    py::array_t<double> out({static_cast<py::ssize_t>(plan.size()), static_cast<py::ssize_t>(3)});
-    auto w = out.mutable_unchecked<2>();
-    for (std::size_t i = 0; i < plan.size(); ++i) {
-      w(static_cast<py::ssize_t>(i), 0) = plan[i].x;
-      w(static_cast<py::ssize_t>(i), 1) = plan[i].y;
-      w(static_cast<py::ssize_t>(i), 2) = plan[i].yaw;
-    }
-    return out;
-  }
+  static py::array_t<double> planArray(const dwa::Plan& plan) { return bindings::planArray(plan); }
 
   void checkLowLevelInputs(const dwa::Pose2D& pose, const dwa::Velocity2D& velocity, const dwa::Plan& plan) const {
     if (planner_->planner().costmap().empty()) {
@@ -373,12 +252,15 @@ class PyDwaPlanner {
   }
 
   std::unique_ptr<dwa::DwaLocalPlanner> planner_;
-  std::vector<std::uint8_t> cells_;
+  bindings::CostmapCells costmap_;
 };
 
 }  // namespace
 
-PYBIND11_MODULE(dwa_core, m) {
+namespace hybrid_local_planner {
+namespace bindings {
+
+void bindDwa(py::module_& m) {
   m.doc() = "ROS-free DWA local planner core (behaves as ROS noetic dwa_local_planner 1.17.3).";
 
   m.def(
@@ -460,3 +342,6 @@ PYBIND11_MODULE(dwa_core, m) {
            "times updatePlanAndLocalCosts + findBestPath in C++ (flags reset before each repeat); returns "
            "(times_us array, valid, cmd, cost) of the last repeat");
 }
+
+}  // namespace bindings
+}  // namespace hybrid_local_planner
