@@ -396,8 +396,14 @@ py::list hybridParameterTable() {
 
 void bindHybrid(py::module_& m) {
   m.doc() = "ROS-free hybrid local planner core: DWA and SAC side by side, switching on the filtered clearance.";
-  static py::exception<std::runtime_error> rejected(m, "SacRejected");
-  sac_rejected_type = rejected.ptr();
+  // A plain Python exception class; the reference is the module's, held for the life of the process.
+  sac_rejected_type = PyErr_NewExceptionWithDoc("hlp_core.hybrid.SacRejected",
+                                                "Raised by a SAC callable to refuse a request (status rejected).",
+                                                PyExc_Exception, nullptr);
+  if (sac_rejected_type == nullptr) {
+    throw py::error_already_set();
+  }
+  m.attr("SacRejected") = py::reinterpret_borrow<py::object>(sac_rejected_type);
 
   m.def(
       "default_parameters", [] { return hybridParametersToDict(hy::HybridParameters{}); },
