@@ -434,6 +434,17 @@ TEST(HybridPlannerBadInput, NoCostmapAndDwaWithoutCommand) {
   EXPECT_NE(none.message.find("no valid trajectory"), std::string::npos);
 }
 
+TEST(HybridPlannerParameters, TimeoutBeyondTheControlPeriodIsReported) {
+  HybridParameters p;
+  p.sac_timeout = 0.2;  // the fake's period is 0.1 s
+  HybridPlanner planner(std::make_unique<FakeClassical>(), p);
+  ASSERT_EQ(planner.warnings().size(), 1u);
+  EXPECT_NE(planner.warnings()[0].find("control period"), std::string::npos);
+  EXPECT_DOUBLE_EQ(planner.parameters().sac_timeout, 0.2);
+  p.mode = PlannerMode::kDwa;  // SAC is not asked: nothing to wait for
+  EXPECT_TRUE(planner.setParameters(p).empty());
+}
+
 TEST(HybridPlannerParameters, OutOfRangeValuesAreClampedAndReported) {
   HybridParameters p;
   p.filter_window = 0;

@@ -29,6 +29,13 @@ HybridPlanner::HybridPlanner(std::unique_ptr<ClassicalPlanner> classical, const 
 
 std::vector<std::string> HybridPlanner::setParameters(HybridParameters params) {
   warnings_ = validateParameters(params);
+  const double period = classical_->controlPeriod();
+  if (params.mode != PlannerMode::kDwa && std::isfinite(period) && params.sac_timeout >= period) {
+    std::ostringstream out;
+    out << "sac_timeout " << params.sac_timeout << " s is not inside the control period " << period
+        << " s: a cycle waiting for SAC lasts longer than the period";
+    warnings_.push_back(out.str());
+  }
   params_ = params;
   filter_.configure(params_.filter_window, params_.filter_threshold);
   watchdog_.configure(params_.progress_watchdog, params_.stuck_timeout, params_.progress_distance);

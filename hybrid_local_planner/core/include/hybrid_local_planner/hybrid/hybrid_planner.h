@@ -144,7 +144,9 @@ class HybridPlanner {
    */
   explicit HybridPlanner(std::unique_ptr<ClassicalPlanner> classical, const HybridParameters& params = {});
 
-  /// Validates and applies parameters (the filter and watchdog restart); returns one warning per clamped value.
+  /// Validates and applies parameters (the filter and watchdog restart); returns one warning per clamped value,
+  /// and one when sac_timeout is not shorter than the classical planner's control period (kept: a simulator may
+  /// want to wait).
   std::vector<std::string> setParameters(HybridParameters params);
 
   /// Parameters in use.
