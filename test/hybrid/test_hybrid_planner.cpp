@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <future>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -245,6 +246,49 @@ TEST(HybridPlannerSac, LateAnswerFallsBackToDwaOncePerOutage) {
   EXPECT_EQ(back.driver, Driver::kSac);
   EXPECT_TRUE(back.sac.outage_ended);
   EXPECT_EQ(back.fallback_count, 2u);
+}
+
+/// A source that works on its own thread, as the ROS service client does.
+class ThreadedSac : public SacCommandSource {
+ public:
+  std::promise<void> answered;
+  void submit(const SacRequest&) override {
+    worker_ = std::async(std::launch::async, [this] {
+      answered.set_value();
+      return okReply(0.15, 0.05);
+    });
+  }
+  SacReply await(SacClock::time_point deadline) override {
+    if (worker_.wait_until(deadline) != std::future_status::ready) {
+      SacReply late;
+      late.status = SacStatus::kLate;
+      return late;
+    }
+    return worker_.get();
+  }
+
+ private:
+  std::future<SacReply> worker_;
+};
+
+TEST(HybridPlannerSac, SacWorksWhileTheClassicalPlannerComputes) {
+  HybridParameters p;
+  p.mode = PlannerMode::kSac;
+  p.sac_timeout = 5.0;
+  Rig rig(p);
+  auto sac = std::make_shared<ThreadedSac>();
+  std::future<void> answered = sac->answered.get_future();
+  rig.planner->setSacSource(sac);
+  // DWA's computation only finishes once SAC has answered: that needs the request to be out already.
+  bool answered_during_dwa = false;
+  rig.classical->during_compute = [&] {
+    answered_during_dwa = answered.wait_for(std::chrono::seconds(5)) == std::future_status::ready;
+  };
+  const HybridDecision d = rig.cycle();
+  EXPECT_TRUE(answered_during_dwa);
+  EXPECT_EQ(d.sac.status, SacStatus::kOk);
+  EXPECT_EQ(d.driver, Driver::kSac);
+  EXPECT_DOUBLE_EQ(d.command.vx, 0.15);
 }
 
 TEST(HybridPlannerSac, AnAnswerAfterTheDeadlineCountsAsLate) {
