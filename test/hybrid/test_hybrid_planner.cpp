@@ -169,6 +169,30 @@ TEST(HybridPlanner, NewPlanKeepsTheFilterAndAGoalChangeResetsIt) {
   EXPECT_EQ(rig.classical->plans_set, 3);
 }
 
+TEST(HybridPlanner, WaypointsFollowThePlanRoundAUTurn) {
+  Rig rig;
+  // Out along y = 0.45 to x = 1.5, up to y = 1.05, back along y = 1.05 to x = 0.25.
+  Plan plan = straightPlan(0.25, 1.45, 0.45, 0.1);
+  for (int i = 1; i <= 6; ++i) {
+    plan.push_back({1.45, 0.45 + 0.1 * i, M_PI / 2});
+  }
+  for (int i = 1; i <= 12; ++i) {
+    plan.push_back({1.45 - 0.1 * i, 1.05, M_PI});
+  }
+  rig.planner->setPlan(plan);
+  const HybridDecision start = rig.cycle({0.25, 0.45, 0.0});
+  EXPECT_EQ(start.waypoints.closest_index, 0u);
+  // The robot drifts towards the return leg (0.3 m from it, 0.35 m from the way out): the walk stays on the way
+  // out, as the return leg is more than the window radius (1 m) of arc ahead.
+  const HybridDecision drifted = rig.cycle({0.55, 0.8, 0.0});
+  EXPECT_EQ(drifted.waypoints.closest_index, 3u);
+  EXPECT_NEAR(drifted.waypoints.points[0].x, 0.85, 1e-9);
+  EXPECT_NEAR(drifted.waypoints.points[0].y, 0.45, 1e-9);
+  // A new plan starts the search over.
+  rig.planner->setPlan(straightPlan(0.25, 1.95, 1.05, 0.1));
+  EXPECT_EQ(rig.cycle().waypoints.closest_index, 0u);
+}
+
 TEST(HybridPlanner, EveryWaypointBlockedStillGivesSacAGoal) {
   Rig rig;
   for (unsigned int x = 4; x < 20; ++x) {

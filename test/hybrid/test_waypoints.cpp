@@ -99,6 +99,36 @@ TEST(GenerateWaypoints, CurvedPlanFollowsTheCornerByArcLength) {
   }
 }
 
+// A U: out along y = 0 to x = 2, across to y = 0.6, back along y = 0.6. Poses every 0.1 m.
+Plan uTurn() {
+  Plan plan = straightPlan(0.0, 2.0, 0.0, 0.1);
+  for (int i = 1; i <= 6; ++i) {
+    plan.push_back({2.0, 0.1 * i, M_PI / 2});
+  }
+  for (int i = 1; i <= 20; ++i) {
+    plan.push_back({2.0 - 0.1 * i, 0.6, M_PI});
+  }
+  return plan;
+}
+
+TEST(GenerateWaypoints, ClosestPoseSearchDoesNotJumpToTheReturnLeg) {
+  const Grid grid = window6m();
+  const Plan plan = uTurn();
+  // The robot has drifted towards the return leg: (0.3, 0.6) is 0.25 m away, (0.3, 0) 0.35 m.
+  const Pose2D robot{0.3, 0.35, 0.0};
+  const WaypointSet anywhere = generateWaypoints(plan, robot, grid.view, 4, 0.5);
+  EXPECT_EQ(anywhere.closest_index, 43u);  // (0.3, 0.6) on the way back
+  // Searching forward from the last closest pose (index 2, x = 0.2) over 3 m of arc stays on the way out.
+  const WaypointSet forward = generateWaypoints(plan, robot, grid.view, 4, 0.5, 2, 3.0);
+  EXPECT_EQ(forward.closest_index, 3u);
+  ASSERT_EQ(forward.points.size(), 4u);
+  EXPECT_NEAR(forward.points[0].x, 0.8, 1e-9);
+  EXPECT_NEAR(forward.points[3].x, 2.0, 1e-9);  // arc 2.0: the corner
+  EXPECT_NEAR(forward.points[3].y, 0.3, 1e-9);
+  // The arc to the return leg's (0.3, 0.6) from index 2 is 1.8 + 0.6 + 1.7 = 4.1 m: found with 4.2 m.
+  EXPECT_EQ(generateWaypoints(plan, robot, grid.view, 4, 0.5, 2, 4.2).closest_index, 43u);
+}
+
 TEST(GenerateWaypoints, ShortPlans) {
   const Grid grid = window6m();
   const WaypointSet two = generateWaypoints({{0.0, 0.0, 0.0}, {0.5, 0.0, 0.3}}, {0.0, 0.0, 0.0}, grid.view, 8, 0.0);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "hybrid_local_planner/geometry/angles.h"
+#include "hybrid_local_planner/geometry/plan_utils.h"
 
 namespace hybrid_local_planner {
 namespace hybrid {
@@ -69,6 +70,7 @@ void HybridPlanner::setPlan(const Plan& plan) {
     resetSwitching();
   }
   plan_ = plan;
+  have_closest_hint_ = false;
   classical_->setPlan(plan);
 }
 
@@ -128,8 +130,23 @@ HybridDecision HybridPlanner::compute(const Pose2D& pose, const Velocity2D& velo
     return d;
   }
   const BlockingRule rule{static_cast<std::uint8_t>(params_.clearance_cost_threshold), params_.unknown_is_blocked};
-  d.waypoints = generateWaypoints(plan_, pose, costmap_, params_.num_waypoints, params_.waypoint_spacing);
+  // The closest pose is searched forward from the last one, over the local window radius of arc; on a new plan
+  // from its first pose inside the local window (the pose DWA's crop starts at).
+  const double radius = geometry::localWindowRadius(costmap_);
+  if (!have_closest_hint_) {
+    closest_hint_ = 0;
+    for (std::size_t i = 0; i < plan_.size(); ++i) {
+      if (std::hypot(plan_[i].x - pose.x, plan_[i].y - pose.y) <= radius) {
+        closest_hint_ = i;
+        break;
+      }
+    }
+  }
+  d.waypoints = generateWaypoints(plan_, pose, costmap_, params_.num_waypoints, params_.waypoint_spacing,
+                                  closest_hint_, radius);
   if (!d.waypoints.points.empty()) {
+    closest_hint_ = d.waypoints.closest_index;
+    have_closest_hint_ = true;
     d.verdict = checkClearance(costmap_, pose, d.waypoints, rule);
     d.sac_goal = chooseSacGoal(d.waypoints, d.verdict, costmap_, rule, params_.sac_goal_rule);
   }

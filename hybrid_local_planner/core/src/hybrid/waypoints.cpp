@@ -34,7 +34,7 @@ double defaultWaypointSpacing(const CostmapView& costmap, int num_waypoints) {
 }
 
 WaypointSet generateWaypoints(const Plan& plan, const Pose2D& robot, const CostmapView& costmap, int num_waypoints,
-                              double spacing) {
+                              double spacing, std::size_t search_from, double search_length) {
   WaypointSet out;
   const std::size_t count = static_cast<std::size_t>(num_waypoints < 1 ? 1 : num_waypoints);
   out.spacing = spacing > 0.0 ? spacing : defaultWaypointSpacing(costmap, num_waypoints);
@@ -46,9 +46,17 @@ WaypointSet generateWaypoints(const Plan& plan, const Pose2D& robot, const Costm
     out.message = "no costmap";
     return out;
   }
-  std::size_t closest = 0;
+  const std::size_t first = search_from < plan.size() ? search_from : 0;
+  std::size_t closest = first;
   double best = INFINITY;
-  for (std::size_t i = 0; i < plan.size(); ++i) {
+  double searched = 0.0;
+  for (std::size_t i = first; i < plan.size(); ++i) {
+    if (i > first) {
+      searched += std::hypot(plan[i].x - plan[i - 1].x, plan[i].y - plan[i - 1].y);
+      if (searched > search_length) {
+        break;
+      }
+    }
     const double dx = plan[i].x - robot.x;
     const double dy = plan[i].y - robot.y;
     const double sq = dx * dx + dy * dy;

@@ -171,7 +171,8 @@ class HybridPlanner {
    */
   void setPlan(const Plan& plan);
 
-  /// The current plan re-expressed in the costmap frame (the transform moved); nothing is reset.
+  /// The current plan re-expressed in the costmap frame (the transform moved); nothing is reset, and the search
+  /// for the closest pose goes on from the last cycle's.
   void updatePlan(const Plan& plan);
 
   /// The stored plan.
@@ -210,6 +211,8 @@ class HybridPlanner {
   Plan plan_;
   BlockedFilter filter_;
   ProgressWatchdog watchdog_;
+  std::size_t closest_hint_ = 0;      // plan pose closest to the robot in the last cycle
+  bool have_closest_hint_ = false;    // false after a new plan
   std::uint64_t cycle_ = 0;
   std::uint64_t fallback_count_ = 0;
   std::uint64_t sac_failure_count_ = 0;

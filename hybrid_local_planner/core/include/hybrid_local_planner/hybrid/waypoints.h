@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -56,16 +57,21 @@ struct WaypointSet {
 double defaultWaypointSpacing(const CostmapView& costmap, int num_waypoints);
 
 /**
- * Waypoints from the plan (costmap frame): starting at the plan pose closest to the robot (the first of equal
- * ones), the points at arc lengths spacing, 2·spacing, ... num_waypoints·spacing along the plan. When the plan
+ * Waypoints from the plan (costmap frame): starting at the plan pose closest to the robot, the points at arc lengths spacing, 2·spacing, ... num_waypoints·spacing along the plan. When the plan
  * ends first, the remaining waypoints are the last plan pose. Only the stretch of the plan from the closest pose
  * up to where it first leaves the costmap counts: when it leaves before the last waypoint, the point where it
  * leaves is the last waypoint (when farther than 1e-6 m from the previous one) and there are fewer waypoints.
  * `spacing` <= 0 uses defaultWaypointSpacing. Empty with a message when the plan is empty or its closest pose is
  * off the costmap. A plan made of one pose gives num_waypoints copies of it.
+ *
+ * The closest pose is searched from `search_from` on, among the poses at most `search_length` metres of arc
+ * beyond it (the first of equal ones): a plan that comes back near itself (a U-turn round a wall) must not make
+ * the walk jump to its return leg. HybridPlanner passes the previous cycle's closest pose and the local window
+ * radius.
  */
 WaypointSet generateWaypoints(const Plan& plan, const Pose2D& robot, const CostmapView& costmap, int num_waypoints,
-                              double spacing);
+                              double spacing, std::size_t search_from = 0,
+                              double search_length = std::numeric_limits<double>::infinity());
 
 /// "full", "goal" or "costmap_edge".
 const char* waypointEndName(WaypointEnd end);
