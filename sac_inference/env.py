@@ -7,7 +7,8 @@ onto the configured velocity limits. The observation is the polar image of the i
 costmap plus the goal/velocity vector (observation.py); the reward is the seed's (reward.py).
 Moving discs, when the scenario has them, advance every integration substep, count as
 collisions on contact, and are drawn (inflated) into the costmap and the occupancy grid of
-the reward at every step.
+the reward at every step. With a ``polar-v2`` spec the observation also holds the costmaps
+of the previous steps (frame_history.py), one control period apart.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ import numpy as np
 from gymnasium import spaces
 
 from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, InflationParams, inflate
+from sac_inference.frame_history import FrameHistory
 from sac_inference.observation import (
     VECTOR_LIMIT,
     VECTOR_SIZE,
@@ -85,6 +87,10 @@ class EnvConfig:
         polar: observation geometry.
         reward: reward constants.
         scenario: scenario drawing parameters.
+        scenarios: which episodes an environment built by ``env_factory.make_env`` draws: ``synthetic``
+            (this module's), ``handover`` (the hand-over worlds of the training-only package
+            ``sac_training``) or ``mixed`` (each episode one or the other).
+        handover_fraction: share of hand-over episodes when ``scenarios`` is ``mixed``.
     """
 
     control_period: float = 0.2
@@ -97,10 +103,16 @@ class EnvConfig:
     polar: PolarSpec = field(default_factory=PolarSpec)
     reward: RewardParams = field(default_factory=RewardParams)
     scenario: ScenarioParams = field(default_factory=ScenarioParams)
+    scenarios: str = "synthetic"
+    handover_fraction: float = 0.5
 
     def with_moving_obstacles(self, count: int) -> EnvConfig:
         """This configuration with up to ``count`` moving discs per scenario (0: none)."""
         return dataclasses.replace(self, scenario=dataclasses.replace(self.scenario, moving_obstacles_max=count))
+
+    def with_history_frames(self, frames: int) -> EnvConfig:
+        """This configuration with ``frames`` stacked cost frames (1: polar-v1, more: polar-v2), one control period apart."""
+        return dataclasses.replace(self, polar=dataclasses.replace(self.polar, history_frames=frames, frame_interval=self.control_period))
 
 
 class SacPlannerEnv(gym.Env):
@@ -116,13 +128,16 @@ class SacPlannerEnv(gym.Env):
         super().__init__()
         self.config = config or EnvConfig()
         self.difficulty = difficulty
+        spec = self.config.polar
+        if spec.history_frames > 1 and abs(spec.frame_interval - self.config.control_period) > 1e-9:
+            raise ValueError(f"polar frame_interval {spec.frame_interval} s must equal the control period {self.config.control_period} s")
+        self.history = FrameHistory(spec)
         self.generator = ScenarioGenerator(self.config.scenario)
         self._kernel = gaussian_kernel(self.config.reward, self.config.scenario.resolution)
         p = self.config.scenario
         self._inflation = InflationParams(p.robot_radius, p.inflation_radius, p.cost_scaling_factor)
         self._scale = self.config.limits.action_scale()
         self._bias = self.config.limits.action_bias()
-        spec = self.config.polar
         self.observation_space = spaces.Dict(
             {
                 "image": spaces.Box(0.0, 1.0, spec.image_shape, dtype=np.float32),
@@ -151,7 +166,8 @@ class SacPlannerEnv(gym.Env):
         return np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0) * self._scale + self._bias
 
     def _observation(self) -> dict[str, np.ndarray]:
-        obs = build_observation(self._costmap, tuple(self.pose), self.scenario.goal, tuple(self.velocity), self.config.polar)
+        past = self.history.observe(self.steps * self.config.control_period, self._costmap, tuple(self.pose))
+        obs = build_observation(self._costmap, tuple(self.pose), self.scenario.goal, tuple(self.velocity), self.config.polar, past)
         return {"image": obs.image, "vector": obs.vector}
 
     def _goal_polar(self) -> tuple[float, float]:
@@ -183,6 +199,7 @@ class SacPlannerEnv(gym.Env):
         self.pose = np.array(scenario.start, dtype=np.float64)
         self.velocity = np.array(velocity, dtype=np.float64)
         self.steps = 0
+        self.history.clear()
         distance, bearing = self._goal_polar()
         return self._observation(), {"distance": distance, "bearing": bearing}
 

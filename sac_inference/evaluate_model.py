@@ -8,19 +8,23 @@ Runs ``--episodes`` episodes of the evaluation stream for ``--seed`` (never used
 for any seed) at full obstacle difficulty with the deterministic policy, prints the outcome
 counts and, as the last line, ``success_rate: X``. Exit status 2 when the model cannot be loaded.
 ``--moving-obstacles N`` adds up to N moving discs per episode (a different episode stream,
-for measuring how the policy copes with dynamics).
+for measuring how the policy copes with dynamics; ``--moving-speed-min/max`` set their speeds).
+``--scenarios handover`` (or ``mixed``) runs the hand-over episodes of the training-only
+package ``sac_training`` instead. The model's own observation version is used.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 import time
 from pathlib import Path
 
 import torch
 
-from sac_inference.env import EnvConfig, SacPlannerEnv
+from sac_inference.env import EnvConfig
+from sac_inference.env_factory import SCENARIO_SETS
 from sac_inference.evaluation import Purpose, evaluate
 from sac_inference.policy import ModelLoadError, default_model_path, load_policy
 
@@ -33,6 +37,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0, help="evaluation seed, any integer >= 0 (default 0)")
     parser.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
     parser.add_argument("--moving-obstacles", type=int, default=0, help="up to this many moving discs per episode (default 0)")
+    parser.add_argument("--moving-speed-min", type=float, default=None, help="slowest moving disc, m/s (default 0.2)")
+    parser.add_argument("--moving-speed-max", type=float, default=None, help="fastest moving disc, m/s (default 0.8)")
+    parser.add_argument("--scenarios", choices=SCENARIO_SETS, default="synthetic", help="episode set (default synthetic)")
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error(f"--episodes must be >= 1, got {args.episodes}")
@@ -46,11 +53,14 @@ def main(argv: list[str] | None = None) -> int:
     except ModelLoadError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
-    config = EnvConfig().with_moving_obstacles(args.moving_obstacles)
+    config = dataclasses.replace(EnvConfig().with_moving_obstacles(args.moving_obstacles), polar=policy.spec, scenarios=args.scenarios)
+    speeds = {k: v for k, v in (("moving_speed_min", args.moving_speed_min), ("moving_speed_max", args.moving_speed_max)) if v is not None}
+    if speeds:
+        config = dataclasses.replace(config, scenario=dataclasses.replace(config.scenario, **speeds))
     started = time.monotonic()
-    result = evaluate(lambda im, ve: config.limits.action_from_command(policy.commands(im, ve)), args.episodes, args.seed, Purpose.EVALUATION, env=SacPlannerEnv(config))
+    result = evaluate(lambda im, ve: config.limits.action_from_command(policy.commands(im, ve)), args.episodes, args.seed, Purpose.EVALUATION, config=config)
     print(f"model: {policy.model_id}")
-    print(f"episodes: {result.episodes} seed: {args.seed} moving_obstacles: {args.moving_obstacles} successes: {result.successes} collisions: {result.collisions} timeouts: {result.timeouts}")
+    print(f"episodes: {result.episodes} seed: {args.seed} scenarios: {args.scenarios} moving_obstacles: {args.moving_obstacles} successes: {result.successes} collisions: {result.collisions} timeouts: {result.timeouts}")
     print(f"mean_steps_of_successes: {result.mean_steps:.1f} wall_s: {time.monotonic() - started:.1f}")
     print(f"success_rate: {result.success_rate}")
     return 0

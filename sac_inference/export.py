@@ -27,7 +27,7 @@ import torch
 from sac_inference.env import EnvConfig
 from sac_inference.evaluation import Purpose, evaluate
 from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder, encoder_channels_of
-from sac_inference.observation import OBSERVATION_VERSION, VECTOR_SIZE
+from sac_inference.observation import VECTOR_SIZE, PolarSpec
 from sac_inference.policy import (
     VERSION_EXTRA_FILE,
     card_path_for,
@@ -36,9 +36,20 @@ from sac_inference.policy import (
 )
 
 
+def env_config_of(actor_file: str | Path) -> EnvConfig:
+    """The environment configuration (observation version included) a training file's actor was trained in."""
+    from sac_inference.train import options_from_dict, training_env_config
+
+    saved = torch.load(actor_file, map_location="cpu", weights_only=False)
+    return training_env_config(options_from_dict(saved["options"]))
+
+
 def actor_from_checkpoint(actor_file: str | Path, env_config: EnvConfig | None = None) -> DeterministicActor:
-    """Rebuild the eager DeterministicActor from a ``best_actor.pt`` / ``final_actor.pt`` training file."""
-    env_config = env_config or EnvConfig()
+    """Rebuild the eager DeterministicActor from a ``best_actor.pt`` / ``final_actor.pt`` training file.
+
+    ``env_config`` gives the observation spec and robot limits; default: the run's own (env_config_of).
+    """
+    env_config = env_config or env_config_of(actor_file)
     saved = torch.load(actor_file, map_location="cpu", weights_only=False)
     options = saved["options"]
     encoder = PolarEncoder(env_config.polar.image_shape, channels=encoder_channels_of(options), feature_dim=options["feature_dim"])
@@ -49,18 +60,18 @@ def actor_from_checkpoint(actor_file: str | Path, env_config: EnvConfig | None =
     return DeterministicActor(encoder, head, torch.from_numpy(limits.action_scale()), torch.from_numpy(limits.action_bias())).eval()
 
 
-def save_torchscript(actor: DeterministicActor, path: str | Path, image_shape: tuple[int, int, int] | None = None) -> None:
-    """Trace ``actor`` to TorchScript and save it with the observation version embedded in the archive.
+def save_torchscript(actor: DeterministicActor, path: str | Path, spec: PolarSpec | None = None) -> None:
+    """Trace ``actor`` to TorchScript and save it with the observation version of ``spec`` (default PolarSpec()) embedded.
 
     The network has no data-dependent control flow, so the trace holds for any batch size.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    image_shape = image_shape or EnvConfig().polar.image_shape
-    example = (torch.zeros(2, *image_shape), torch.zeros(2, VECTOR_SIZE))
+    spec = spec or PolarSpec()
+    example = (torch.zeros(2, *spec.image_shape), torch.zeros(2, VECTOR_SIZE))
     with torch.no_grad():
         traced = torch.jit.trace(actor.eval(), example)
-    torch.jit.save(traced, str(path), _extra_files={VERSION_EXTRA_FILE: OBSERVATION_VERSION})
+    torch.jit.save(traced, str(path), _extra_files={VERSION_EXTRA_FILE: spec.version})
     strip_debug_records(path)
 
 
@@ -149,13 +160,24 @@ def write_card(card: dict, model_path: Path) -> None:
 
 
 def export(
-    actor_file: Path, output: Path, episodes: int, seed: int, training_dir: Path | None, commit: str | None, extra_seeds: tuple[int, ...] = ()
+    actor_file: Path,
+    output: Path,
+    episodes: int,
+    seed: int,
+    training_dir: Path | None,
+    commit: str | None,
+    extra_seeds: tuple[int, ...] = (),
+    evaluation_config: EnvConfig | None = None,
 ) -> dict:
     """Export, write the card, evaluate the exported file through the loader (on ``seed``, then on each of
-    ``extra_seeds``), and update the card."""
-    env_config = EnvConfig()
+    ``extra_seeds``), and update the card.
+
+    The evaluation runs in ``evaluation_config`` (default: the synthetic static environment with
+    the model's observation spec)."""
+    env_config = env_config_of(actor_file)
     actor = actor_from_checkpoint(actor_file, env_config)
-    save_torchscript(actor, output)
+    save_torchscript(actor, output, env_config.polar)
+    evaluation_config = evaluation_config or dataclasses.replace(EnvConfig(), polar=env_config.polar)
     saved = torch.load(actor_file, map_location="cpu", weights_only=False)
     summary = {}
     if training_dir is not None and (training_dir / "summary.json").is_file():
@@ -165,7 +187,7 @@ def export(
         "model_id": f"{output.stem}-{sha[:12]}",
         "file": output.name,
         "sha256": sha,
-        "observation_version": OBSERVATION_VERSION,
+        "observation_version": env_config.polar.version,
         "polar_spec": env_config.polar.to_dict(),
         "robot_limits": dataclasses.asdict(env_config.limits),
         "environment": {
@@ -189,7 +211,9 @@ def export(
     evaluations = []
     for eval_seed in (seed, *extra_seeds):
         started = time.monotonic()
-        result = evaluate(lambda im, ve: env_config.limits.action_from_command(policy.commands(im, ve)), episodes, eval_seed, Purpose.EVALUATION)
+        result = evaluate(
+            lambda im, ve: env_config.limits.action_from_command(policy.commands(im, ve)), episodes, eval_seed, Purpose.EVALUATION, config=evaluation_config
+        )
         evaluations.append(
             {
                 "episodes": result.episodes,
@@ -200,7 +224,10 @@ def export(
                 "timeouts": result.timeouts,
                 "mean_steps_of_successes": result.mean_steps,
                 "wall_s": time.monotonic() - started,
-                "command": f"scripts/evaluate_sac --model sac_inference/models/{output.name} --episodes {episodes} --seed {eval_seed}",
+                "scenarios": evaluation_config.scenarios,
+                "moving_obstacles": evaluation_config.scenario.moving_obstacles_max,
+                "command": f"scripts/evaluate_sac --model sac_inference/models/{output.name} --episodes {episodes} --seed {eval_seed}"
+                + (f" --moving-obstacles {evaluation_config.scenario.moving_obstacles_max}" if evaluation_config.scenario.moving_obstacles_max else ""),
             }
         )
     card["evaluation"] = evaluations[0]

@@ -3,8 +3,9 @@
 A model is two files side by side: ``<name>.pt`` (TorchScript, a DeterministicActor that maps
 an observation to (v m/s, w rad/s)) and ``<name>.json`` (the model card). Loading checks,
 in order: both files exist, the card is valid JSON with the required keys, the SHA-256 of
-the model file matches the card, the card's observation version is the one this code
-builds, and the TorchScript archive loads and carries the same observation version.
+the model file matches the card, the card's observation version is one this code builds
+(``polar-v1`` or ``polar-v2``) and agrees with the card's polar spec, and the TorchScript
+archive loads and carries the same observation version.
 Each failure raises :class:`ModelLoadError` naming the file and the problem.
 """
 
@@ -20,7 +21,7 @@ import numpy as np
 import torch
 
 from sac_inference.observation import (
-    OBSERVATION_VERSION,
+    OBSERVATION_VERSIONS,
     VECTOR_SIZE,
     Observation,
     PolarSpec,
@@ -75,9 +76,28 @@ class LoadedPolicy:
     model_id: str
     spec: PolarSpec
 
+    @property
+    def observation_version(self) -> str:
+        """The observation version the model was trained on (``polar-v1`` or ``polar-v2``)."""
+        return self.spec.version
+
     @torch.no_grad()
     def commands(self, images: np.ndarray, vectors: np.ndarray) -> np.ndarray:
-        """(B, 2) float32 commands (v, w) for a batch of observation images and vectors."""
+        """(B, 2) float32 commands (v, w) for a batch of observation images and vectors.
+
+        Raises:
+            ValueError: when the images are not of this model's observation version (shape
+                (B, *spec.image_shape)) or the vectors not (B, 5).
+        """
+        images = np.asarray(images)
+        vectors = np.asarray(vectors)
+        if images.ndim != 4 or images.shape[1:] != self.spec.image_shape:
+            raise ValueError(
+                f"model {self.model_id} takes {self.observation_version} images of shape (B, {', '.join(map(str, self.spec.image_shape))}), "
+                f"got shape {images.shape}"
+            )
+        if vectors.ndim != 2 or vectors.shape != (images.shape[0], VECTOR_SIZE):
+            raise ValueError(f"model {self.model_id} takes vectors of shape ({images.shape[0]}, {VECTOR_SIZE}), got shape {vectors.shape}")
         image_tensor = torch.as_tensor(np.asarray(images, dtype=np.float32))
         vector_tensor = torch.as_tensor(np.asarray(vectors, dtype=np.float32))
         return self.module(image_tensor, vector_tensor).numpy()
@@ -134,9 +154,13 @@ def load_policy(model_path: str | Path | None = None, card_path: str | Path | No
     if actual != card["sha256"]:
         raise ModelLoadError(f"checksum mismatch for {model_path}: file has SHA-256 {actual}, card {card_path} expects {card['sha256']}")
     version = card["observation_version"]
-    if version != OBSERVATION_VERSION:
-        raise ModelLoadError(f"model {model_path} uses observation version {version!r}; this code builds {OBSERVATION_VERSION!r}")
+    if version not in OBSERVATION_VERSIONS:
+        raise ModelLoadError(f"model {model_path} uses observation version {version!r}; this code builds {', '.join(map(repr, OBSERVATION_VERSIONS))}")
     spec = _spec_from_card(card, card_path)
+    if spec.version != version:
+        raise ModelLoadError(
+            f"model card {card_path} says observation version {version!r} but its polar_spec (history_frames {spec.history_frames}) is {spec.version!r}"
+        )
     extra = {VERSION_EXTRA_FILE: ""}
     try:
         module = torch.jit.load(str(model_path), map_location="cpu", _extra_files=extra)

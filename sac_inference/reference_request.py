@@ -45,7 +45,11 @@ def reference_request() -> CommandRequest:
 
 
 def reference_command(policy, request: CommandRequest | None = None) -> tuple[float, float]:
-    """The policy's (v, w) for a request on the reference costmap, computed in-process (no service)."""
+    """The policy's (v, w) for a request on the reference costmap, computed in-process (no service).
+
+    For a ``polar-v2`` model this is the answer to a client's first request: no earlier frame
+    yet, so every history channel repeats the current costmap.
+    """
     request = request if request is not None else reference_request()
     costmap = Costmap(reference_costmap(), request.costmap_resolution, request.costmap_origin_x, request.costmap_origin_y)
     observation = build_observation(
@@ -54,5 +58,6 @@ def reference_command(policy, request: CommandRequest | None = None) -> tuple[fl
         (request.goal_x, request.goal_y),
         (request.current_linear_velocity, request.current_angular_velocity),
         policy.spec,
+        (costmap,) * (policy.spec.history_frames - 1),
     )
     return policy.command(observation)

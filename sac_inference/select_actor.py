@@ -22,19 +22,22 @@ import torch
 
 from sac_inference.env import EnvConfig
 from sac_inference.evaluation import EvaluationResult, Purpose, evaluate
-from sac_inference.export import actor_from_checkpoint
+from sac_inference.export import actor_from_checkpoint, env_config_of
 
 
 def validate_actor(actor_file: Path, episodes: int, seed: int, env_config: EnvConfig | None = None) -> EvaluationResult:
-    """Success of the deterministic actor in ``actor_file`` on ``episodes`` validation episodes of ``seed``."""
-    env_config = env_config or EnvConfig()
+    """Success of the deterministic actor in ``actor_file`` on ``episodes`` validation episodes of ``seed``.
+
+    The episodes are those of ``env_config`` (default: the environment the actor was trained in).
+    """
+    env_config = env_config or env_config_of(actor_file)
     actor = actor_from_checkpoint(actor_file, env_config)
 
     def policy(images, vectors):
         with torch.no_grad():
             return env_config.limits.action_from_command(actor(torch.from_numpy(images), torch.from_numpy(vectors)).numpy())
 
-    return evaluate(policy, episodes, seed, Purpose.VALIDATION)
+    return evaluate(policy, episodes, seed, Purpose.VALIDATION, config=env_config)
 
 
 def select(candidates: list[Path], episodes: int, seed: int) -> tuple[Path, list[EvaluationResult]]:

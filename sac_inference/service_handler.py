@@ -4,6 +4,13 @@ The handler reads requests by field name (the fields of ``srv/SacCommand.srv``),
 accepts the generated rospy request class as well as any object with the same attributes.
 A malformed request never raises: it gets a reply with ``success = False``, zero velocities
 and an ``error_message`` naming the problem.
+
+A service call is stateless, but a ``polar-v2`` model needs the caller's earlier costmaps.
+The handler keeps them: one :class:`~sac_inference.frame_history.FrameHistory` per client
+(the caller id of the ROS connection, or the ``client`` argument of :meth:`compute`), stamped
+with the request's ``stamp`` (or the handler's clock when it is 0). A history starts over
+after a gap, a clock going back, a new costmap resolution or a robot jump (frame_history.py),
+and a client silent for ``client_timeout`` seconds is forgotten.
 """
 
 from __future__ import annotations
@@ -16,7 +23,8 @@ from typing import Any
 
 import numpy as np
 
-from sac_inference.observation import Costmap, build_observation
+from sac_inference.frame_history import FrameHistory, HistoryLimits
+from sac_inference.observation import OBSERVATION_VERSIONS, Costmap, build_observation
 from sac_inference.policy import LoadedPolicy
 
 
@@ -42,6 +50,8 @@ class CommandRequest:
         goal_y: goal waypoint y (m).
         current_linear_velocity: current v (m/s).
         current_angular_velocity: current w (rad/s).
+        stamp: time (s) of the costmap and pose; 0 means "now" by the handler's clock.
+        observation_version: version the caller expects; empty accepts the model's.
     """
 
     costmap_data: Any
@@ -57,6 +67,8 @@ class CommandRequest:
     goal_y: float
     current_linear_velocity: float = 0.0
     current_angular_velocity: float = 0.0
+    stamp: float = 0.0
+    observation_version: str = ""
 
 
 @dataclass
@@ -125,17 +137,76 @@ def costmap_from_request(request: Any) -> Costmap:
     return Costmap(_cost_array(request.costmap_data, width, height), resolution, origin_x, origin_y)
 
 
+def client_of(request: Any) -> str:
+    """Caller id of a rospy request (from its connection header), or "" when it has none."""
+    header = getattr(request, "_connection_header", None)
+    if isinstance(header, dict):
+        return str(header.get("callerid", ""))
+    return ""
+
+
 class SacCommandHandler:
-    """Answers service requests with the loaded policy."""
+    """Answers service requests with the loaded policy, keeping each client's earlier costmaps for ``polar-v2``."""
 
-    def __init__(self, policy: LoadedPolicy) -> None:
-        """Args: policy: the verified model that answers every request."""
+    def __init__(
+        self,
+        policy: LoadedPolicy,
+        clock: Callable[[], float] = time.monotonic,
+        history_limits: HistoryLimits | None = None,
+        client_timeout: float = 30.0,
+    ) -> None:
+        """Args:
+        policy: the verified model that answers every request.
+        clock: time (s) used for requests whose stamp is 0, and to forget silent clients.
+        history_limits: when a client's frame history starts over (polar-v2 only).
+        client_timeout: a client silent this long (s, by ``clock``) loses its frame history.
+        """
         self.policy = policy
+        self.clock = clock
+        self.history_limits = history_limits or HistoryLimits()
+        self.client_timeout = client_timeout
+        self._histories: dict[str, FrameHistory] = {}
+        self._last_seen: dict[str, float] = {}
 
-    def compute(self, request: Any) -> CommandReply:
-        """Reply to one request; never raises."""
+    def history_of(self, client: str) -> FrameHistory:
+        """The frame history of ``client`` (created on first use)."""
+        now = self.clock()
+        for name in [c for c, seen in self._last_seen.items() if now - seen > self.client_timeout and c != client]:
+            self._histories.pop(name, None)
+            self._last_seen.pop(name, None)
+        self._last_seen[client] = now
+        if client not in self._histories:
+            self._histories[client] = FrameHistory(self.policy.spec, self.history_limits)
+        return self._histories[client]
+
+    def _check_version(self, request: Any) -> None:
+        expected = getattr(request, "observation_version", "") or ""
+        if not isinstance(expected, str):
+            raise RequestError(f"observation_version must be a string, got {expected!r}")
+        if expected and expected not in OBSERVATION_VERSIONS:
+            raise RequestError(f"unknown observation_version {expected!r}; known: {', '.join(OBSERVATION_VERSIONS)}")
+        if expected and expected != self.policy.observation_version:
+            raise RequestError(
+                f"request expects observation version {expected!r} but model {self.policy.model_id} uses {self.policy.observation_version!r}"
+            )
+
+    def _stamp(self, request: Any) -> float:
+        stamp = _finite("stamp", getattr(request, "stamp", 0.0) or 0.0)
+        if stamp < 0:
+            raise RequestError(f"stamp must be >= 0, got {stamp}")
+        return stamp if stamp > 0 else self.clock()
+
+    def compute(self, request: Any, client: str | None = None) -> CommandReply:
+        """Reply to one request; never raises.
+
+        Args:
+            request: a SacCommand request (or any object with its fields).
+            client: whose frame history the request continues (default: the ROS caller id).
+        """
         started = time.perf_counter()
         try:
+            self._check_version(request)
+            stamp = self._stamp(request)
             costmap = costmap_from_request(request)
             pose = (_finite("robot_x", request.robot_x), _finite("robot_y", request.robot_y), _finite("robot_yaw", request.robot_yaw))
             goal = (_finite("goal_x", request.goal_x), _finite("goal_y", request.goal_y))
@@ -144,7 +215,10 @@ class SacCommandHandler:
                 raise RequestError(f"goal ({goal[0]:.3f}, {goal[1]:.3f}) lies outside the costmap")
             if not costmap.contains(pose[0], pose[1]):
                 raise RequestError(f"robot position ({pose[0]:.3f}, {pose[1]:.3f}) lies outside the costmap")
-            observation = build_observation(costmap, pose, goal, velocity, self.policy.spec)
+            past = ()
+            if self.policy.spec.history_frames > 1:
+                past = self.history_of(client_of(request) if client is None else client).observe(stamp, costmap, pose)
+            observation = build_observation(costmap, pose, goal, velocity, self.policy.spec, past)
             linear, angular = self.policy.command(observation)
             if not (math.isfinite(linear) and math.isfinite(angular)):
                 raise RequestError(f"policy produced a non-finite command ({linear}, {angular})")

@@ -9,7 +9,13 @@ scene by whole bins), the range axis by replicating the edge bins.
 
 Outputs, in ``output_dir``: ``log.jsonl`` (one JSON record per log interval and validation),
 ``checkpoint.pt`` (+ ``replay.npz``) for ``--resume``, ``best_actor.pt`` (the actor with the
-highest validation success so far) and ``final_actor.pt``.
+highest validation success so far), ``final_actor.pt`` and ``learning_curve.png`` (success
+and return against environment steps, training and validation, redrawn at every validation).
+
+The observation (``--observation-version polar-v1|polar-v2``, ``--history-frames``) and the
+episodes (``--scenarios synthetic|handover|mixed``, ``--handover-fraction``) are options;
+they are saved with every actor, so export and selection rebuild the same network and
+environment.
 
 CPU threads: torch's OpenMP workers busy-wait between operations. On a dedicated 2-core
 machine that is twice as fast as ``OMP_WAIT_POLICY=PASSIVE`` (measured 42 vs 21 updates/s);
@@ -35,10 +41,12 @@ import torch
 import torch.nn.functional as F
 from tqdm import tqdm
 
-from sac_inference.env import EnvConfig, SacPlannerEnv
+from sac_inference.env import EnvConfig
+from sac_inference.env_factory import SCENARIO_SETS, make_env
 from sac_inference.evaluation import Purpose, evaluate, reset_episode
+from sac_inference.learning_curve import plot_learning_curve
 from sac_inference.networks import ENCODER_CHANNELS, ActorHead, DeterministicActor, TwinCritic
-from sac_inference.observation import VECTOR_SIZE
+from sac_inference.observation import OBSERVATION_VERSIONS, POLAR_V1, VECTOR_SIZE
 
 
 @dataclass
@@ -76,7 +84,14 @@ class TrainOptions:
         augment_pad: random shift amplitude in bins (0 disables augmentation).
         drq_k: augmented next observations averaged in the Q target.
         drq_m: augmented observations in the critic loss.
-        moving_obstacles_max: moving discs per training scenario at full difficulty (0: static worlds only; see scenario.py).
+        moving_obstacles_max: moving discs per synthetic scenario at full difficulty (0: static worlds only; see scenario.py).
+        moving_speed_min: slowest moving disc (m/s) of the synthetic scenarios.
+        moving_speed_max: fastest moving disc (m/s) of the synthetic scenarios.
+        observation_version: ``polar-v1`` (one cost frame) or ``polar-v2`` (history_frames cost frames).
+        history_frames: cost frames of a ``polar-v2`` observation (current one included), one control period apart.
+        scenarios: ``synthetic`` (sac_inference.scenario), ``handover`` (sac_training's hand-over worlds) or ``mixed``.
+        handover_fraction: share of hand-over episodes when scenarios is ``mixed``.
+        plot: redraw ``learning_curve.png`` at every validation and at the end.
         curriculum_start: obstacle difficulty at the start of training.
         curriculum_env_steps: env steps over which difficulty rises linearly to 1.
         validate_every: env steps between validation runs.
@@ -118,6 +133,12 @@ class TrainOptions:
     drq_k: int = 1
     drq_m: int = 1
     moving_obstacles_max: int = 0
+    moving_speed_min: float = 0.2
+    moving_speed_max: float = 0.8
+    observation_version: str = POLAR_V1
+    history_frames: int = 3
+    scenarios: str = "synthetic"
+    handover_fraction: float = 0.5
     curriculum_start: float = 0.3
     curriculum_env_steps: int = 30_000
     validate_every: int = 20_000
@@ -128,6 +149,18 @@ class TrainOptions:
     output_dir: str = "results/sac"
     save_replay: bool = True
     progress: bool = True
+    plot: bool = True
+
+    def __post_init__(self) -> None:
+        if self.observation_version not in OBSERVATION_VERSIONS:
+            raise ValueError(f"observation_version must be one of {', '.join(OBSERVATION_VERSIONS)}, got {self.observation_version!r}")
+        if self.observation_version != POLAR_V1 and self.history_frames < 2:
+            raise ValueError(f"{self.observation_version} needs history_frames >= 2, got {self.history_frames}")
+        if self.scenarios not in SCENARIO_SETS:
+            raise ValueError(f"scenarios must be one of {', '.join(SCENARIO_SETS)}, got {self.scenarios!r}")
+        if not 0.0 <= self.handover_fraction <= 1.0:
+            raise ValueError(f"handover_fraction must be in [0, 1], got {self.handover_fraction}")
+        self.encoder_channels = tuple(int(c) for c in self.encoder_channels)
 
 
 class ReplayBuffer:
@@ -398,9 +431,23 @@ def save_actor(agent: SacAgent, env_config: EnvConfig, path: Path, extra: dict) 
 
 
 def training_env_config(options: TrainOptions, env_config: EnvConfig | None = None) -> EnvConfig:
-    """The environment configuration a run trains in: ``env_config`` (default EnvConfig()) with the options' moving discs."""
+    """The environment configuration a run trains in: ``env_config`` (default EnvConfig()) with the options'
+    moving discs, observation version and scenario set."""
     env_config = env_config or EnvConfig()
-    return env_config.with_moving_obstacles(options.moving_obstacles_max) if options.moving_obstacles_max > 0 else env_config
+    if options.moving_obstacles_max > 0:
+        env_config = env_config.with_moving_obstacles(options.moving_obstacles_max)
+        env_config = dataclasses.replace(
+            env_config, scenario=dataclasses.replace(env_config.scenario, moving_speed_min=options.moving_speed_min, moving_speed_max=options.moving_speed_max)
+        )
+    if options.observation_version != POLAR_V1:
+        env_config = env_config.with_history_frames(options.history_frames)
+    return dataclasses.replace(env_config, scenarios=options.scenarios, handover_fraction=options.handover_fraction)
+
+
+def options_from_dict(saved: dict) -> TrainOptions:
+    """TrainOptions from a saved options dictionary; fields it lacks (older runs) take their defaults."""
+    known = {f.name for f in dataclasses.fields(TrainOptions)}
+    return TrainOptions(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in saved.items() if k in known})
 
 
 def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | None = None) -> dict:
@@ -410,7 +457,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     torch.set_num_threads(options.torch_threads)
     torch.manual_seed(options.seed)
     env_config = training_env_config(options, env_config)
-    envs = [SacPlannerEnv(env_config, difficulty=options.curriculum_start) for _ in range(options.num_envs)]
+    envs = [make_env(env_config, difficulty=options.curriculum_start) for _ in range(options.num_envs)]
     image_shape = env_config.polar.image_shape
     agent = SacAgent(options, image_shape)
     buffer = ReplayBuffer(options.buffer_size, image_shape, VECTOR_SIZE, 2)
@@ -422,6 +469,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     best_validation = -1.0
     elapsed_before = 0.0
     recent_success: deque[float] = deque(maxlen=100)
+    recent_return: deque[float] = deque(maxlen=100)
     checkpoint_path = out / "checkpoint.pt"
     replay_path = out / "replay.npz"
     if resume:
@@ -434,6 +482,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
         best_validation = state["best_validation"]
         elapsed_before = state["elapsed_s"]
         recent_success.extend(state["recent_success"])
+        recent_return.extend(state.get("recent_return", []))
         rng.bit_generator.state = state["numpy_rng"]
         generator.set_state(state["torch_generator"])
         torch.set_rng_state(state["torch_rng"])
@@ -448,6 +497,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
         return options.curriculum_start + (1.0 - options.curriculum_start) * frac
 
     accumulators = [NStepAccumulator(options.n_step, options.gamma) for _ in envs]
+    episode_returns = [0.0 for _ in envs]
     observations = []
     for e in envs:
         e.set_difficulty(difficulty())
@@ -472,6 +522,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
                 "best_validation": best_validation,
                 "elapsed_s": elapsed_before + time.monotonic() - start,
                 "recent_success": list(recent_success),
+                "recent_return": list(recent_return),
                 "numpy_rng": rng.bit_generator.state,
                 "torch_generator": generator.get_state(),
                 "torch_rng": torch.get_rng_state(),
@@ -487,8 +538,19 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     def run_validation() -> None:
         nonlocal best_validation, last_validation_step
         last_validation_step = env_steps
-        result = evaluate(lambda im, ve: agent.act(im, ve, deterministic=True), options.validation_episodes, options.seed, Purpose.VALIDATION, env=envs[0])
-        write({"env_steps": env_steps, "validation_success": result.success_rate, "collisions": result.collisions, "timeouts": result.timeouts, "wall_s": elapsed_before + time.monotonic() - start})
+        result = evaluate(lambda im, ve: agent.act(im, ve, deterministic=True), options.validation_episodes, options.seed, Purpose.VALIDATION, config=env_config)
+        write(
+            {
+                "env_steps": env_steps,
+                "validation_success": result.success_rate,
+                "validation_return": result.mean_return,
+                "collisions": result.collisions,
+                "timeouts": result.timeouts,
+                "wall_s": elapsed_before + time.monotonic() - start,
+            }
+        )
+        if options.plot:
+            plot_learning_curve(out / "log.jsonl", out / "learning_curve.png")
         tqdm.write(f"[{env_steps}] validation success {result.success_rate:.3f} (collisions {result.collisions}, timeouts {result.timeouts})")
         if result.success_rate >= best_validation:
             best_validation = result.success_rate
@@ -512,8 +574,11 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
         for i, e in enumerate(envs):
             next_obs, reward, terminated, truncated, info = e.step(actions[i])
             accumulators[i].add(buffer, observations[i], actions[i], reward, next_obs, terminated, truncated)
+            episode_returns[i] += float(reward)
             if terminated or truncated:
                 recent_success.append(float(info["is_success"]))
+                recent_return.append(episode_returns[i])
+                episode_returns[i] = 0.0
                 e.set_difficulty(difficulty())
                 next_obs, _ = reset_episode(e, Purpose.TRAINING, options.seed, episodes_started)
                 episodes_started += 1
@@ -538,6 +603,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
                 "episodes": episodes_started,
                 "updates": agent.updates,
                 "train_success_100": float(np.mean(recent_success)) if recent_success else 0.0,
+                "train_return_100": float(np.mean(recent_return)) if recent_return else 0.0,
                 "difficulty": difficulty(),
                 "alpha": agent.alpha,
                 "target_entropy": agent.target_entropy,
@@ -571,6 +637,8 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     }
     write({"summary": summary})
     log_file.close()
+    if options.plot:
+        plot_learning_curve(out / "log.jsonl", out / "learning_curve.png")
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     return summary
 

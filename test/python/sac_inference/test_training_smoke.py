@@ -205,3 +205,43 @@ def test_select_actor_picks_the_best_validation_candidate(tmp_path: Path, capsys
     assert target.read_bytes() == expected.read_bytes()
     assert select_main([str(tmp_path / "missing.pt")]) == 2
     assert "candidate file not found" in capsys.readouterr().err
+
+
+def test_polar_v2_training_plots_its_curve_and_exports_a_v2_model(tmp_path: Path) -> None:
+    options = smoke_options(tmp_path / "run", 200)
+    options.observation_version = "polar-v2"
+    options.history_frames = 3
+    options.moving_obstacles_max = 2
+    options.moving_speed_min, options.moving_speed_max = 0.5, 1.6
+    options.validate_every = 100
+    summary = train(options)
+    assert summary["env_steps"] == 200
+    records = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    assert any("train_return_100" in r for r in records)
+    assert sum("validation_return" in r for r in records) == 2
+    curve = tmp_path / "run" / "learning_curve.png"
+    assert curve.is_file() and curve.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    config = training_env_config(options)
+    assert config.polar.version == "polar-v2" and config.polar.image_shape == (4, 48, 30)
+    assert (config.scenario.moving_speed_min, config.scenario.moving_speed_max) == (0.5, 1.6)
+    actor = actor_from_checkpoint(tmp_path / "run" / "best_actor.pt")
+    output = tmp_path / "model_v2.pt"
+    card = export(tmp_path / "run" / "best_actor.pt", output, episodes=2, seed=3, training_dir=tmp_path / "run", commit="abc123")
+    assert card["observation_version"] == "polar-v2" and card["polar_spec"]["history_frames"] == 3
+    policy = load_policy(output)
+    images = (torch.rand(20, 4, 48, 30, generator=torch.Generator().manual_seed(0)) < 0.3).float()
+    vectors = torch.zeros(20, 5)
+    with torch.no_grad():
+        eager = actor(images, vectors).numpy()
+    assert np.max(np.abs(policy.commands(images.numpy(), vectors.numpy()) - eager)) <= 1e-6
+
+
+def test_bad_observation_and_scenario_options_are_refused() -> None:
+    with pytest.raises(ValueError, match="observation_version must be one of"):
+        TrainOptions(observation_version="polar-v3")
+    with pytest.raises(ValueError, match="needs history_frames >= 2"):
+        TrainOptions(observation_version="polar-v2", history_frames=1)
+    with pytest.raises(ValueError, match="scenarios must be one of"):
+        TrainOptions(scenarios="barn")
+    with pytest.raises(ValueError, match="handover_fraction"):
+        TrainOptions(handover_fraction=1.5)
