@@ -5,7 +5,7 @@ from setuptools import setup
 
 setup(
     **generate_distutils_setup(
-        packages=["nav_sim", "nav_sim.planners", "nav_sim.scenarios", "sac_inference"],
+        packages=["nav_sim", "nav_sim.planners", "nav_sim.scenarios", "sac_inference", "sac_training"],
         package_dir={"": "."},
         package_data={
             "nav_sim.scenarios": ["*.yaml"],
