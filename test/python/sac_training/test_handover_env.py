@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -113,7 +114,7 @@ def test_the_goal_is_a_waypoint_that_moves_on_along_the_plan() -> None:
         goals.append(env.goal)
     xs = [g[0] for g in goals]
     assert xs[0] == pytest.approx(3.375, abs=0.03)  # first waypoint, 0.375 m ahead
-    assert all(b >= a for a, b in zip(xs, xs[1:])) and xs[-1] > xs[0] + 0.5
+    assert all(b >= a for a, b in itertools.pairwise(xs)) and xs[-1] > xs[0] + 0.5
     assert all(abs(g[1] - 6.4) < 0.05 for g in goals)
 
 

@@ -60,9 +60,9 @@ def test_drawn_people_walk_at_0_5_to_1_6_m_s_in_every_kind_and_some_stop() -> No
 
 def test_head_on_people_come_towards_the_robot_along_the_path() -> None:
     for w in [w for w in draw_many(PeopleParams()) if w.kind == "head_on"][:40]:
-        x0, y0 = w.position(0.0)
+        x0, _y0 = w.position(0.0)
         later = w.legs[-1].start_time
-        x1, y1 = w.position(later)
+        x1, _y1 = w.position(later)
         assert x1 < x0  # walks back along the path, towards the robot's start
         assert all(abs(leg.y) <= 0.3 + 1e-9 for leg in w.legs)  # within 0.3 m of the path
 
