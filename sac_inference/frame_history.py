@@ -19,7 +19,8 @@ import math
 from collections import deque
 from dataclasses import dataclass
 
-from sac_inference.observation import Costmap, PolarSpec
+from hlp_common.costmap import Costmap
+from sac_inference.observation import PolarSpec
 
 
 @dataclass(frozen=True)

@@ -23,8 +23,9 @@ from typing import Any
 
 import numpy as np
 
+from hlp_common.costmap import Costmap
 from sac_inference.frame_history import FrameHistory, HistoryLimits
-from sac_inference.observation import OBSERVATION_VERSIONS, Costmap, build_observation
+from sac_inference.observation import OBSERVATION_VERSIONS, build_observation
 from sac_inference.policy import LoadedPolicy
 
 

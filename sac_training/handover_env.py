@@ -33,15 +33,16 @@ import numpy as np
 from gymnasium import spaces
 from scipy import ndimage
 
+from hlp_common.costmap import Costmap
+from hlp_common.inflation import footprint_radii
 from nav_sim.collision import CollisionChecker
 from nav_sim.costmap import CostmapParams, LocalCostmap
 from nav_sim.grid import GridMap
-from nav_sim.inflation import footprint_radii
 from nav_sim.lidar import Lidar, LidarParams
 from nav_sim.robot import JACKAL_FOOTPRINT, RobotParams, RobotState, step_robot, transform_footprint
 from sac_inference.env import EnvConfig, SacPlannerEnv
 from sac_inference.frame_history import FrameHistory
-from sac_inference.observation import VECTOR_LIMIT, VECTOR_SIZE, Costmap, build_observation, goal_in_robot_frame
+from sac_inference.observation import VECTOR_LIMIT, VECTOR_SIZE, build_observation, goal_in_robot_frame
 from sac_inference.reward import gaussian_kernel, step_reward
 from sac_training.handover_world import AppearingObstacle, HandoverWorld, WorldGenerator, WorldParams
 from sac_training.waypoints import GOAL_RULES, PlanFollower, WaypointParams, sac_goal, waypoint_blocked

@@ -28,10 +28,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
+from hlp_common.inflation import InflationParams
 from nav_sim.costmap import global_costmap
 from nav_sim.global_planner import DijkstraParams, PlanningError, plan_path
 from nav_sim.grid import GridMap
-from nav_sim.inflation import InflationParams
 from sac_training.people import PeopleParams, Walker, draw_walkers, path_point
 
 LAYOUTS = ("open", "corridor", "doorway", "uturn", "dead_end")

@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 from conftest import POLAR_V2_SPEC
 
-from nav_sim.inflation import FREE_SPACE, LETHAL_OBSTACLE, InflationParams, inflate
+from hlp_common.costmap import Costmap
+from hlp_common.costs import FREE_SPACE, LETHAL_OBSTACLE
+from hlp_common.inflation import InflationParams, inflate
 from sac_inference.frame_history import FrameHistory, HistoryLimits
-from sac_inference.observation import POLAR_V1, POLAR_V2, Costmap, PolarSpec, build_observation
+from sac_inference.observation import POLAR_V1, POLAR_V2, PolarSpec, build_observation
 
 RES = 0.05
 SIZE = 120  # 6 m x 6 m, robot at the centre (0, 0)

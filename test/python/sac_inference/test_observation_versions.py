@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 import torch
 from conftest import POLAR_V2_SPEC, make_actor, write_model
+from sac_test_support.reference_request import reference_command, reference_request
 
 from sac_inference.observation import POLAR_V1, POLAR_V2, PolarSpec
 from sac_inference.policy import ModelLoadError, card_path_for, default_model_path, load_policy
-from sac_inference.reference_request import reference_command, reference_request
 from sac_inference.service_handler import SacCommandHandler
 
 

@@ -9,8 +9,8 @@ import math
 import numpy as np
 import pytest
 
+from hlp_common.costs import LETHAL_OBSTACLE, NO_INFORMATION
 from nav_sim.costmap import CostmapParams
-from nav_sim.inflation import LETHAL_OBSTACLE, NO_INFORMATION
 from sac_inference.env import EnvConfig
 from sac_inference.env_factory import make_env
 from sac_inference.evaluation import Purpose, reset_episode
