@@ -4,7 +4,8 @@ Measures
   * actor inference latency at batch 1 (TorchScript, p50/p99; goal <= 1 ms),
   * observation + inference latency of the service handler (p50/p99),
   * service round trip over ROS on loopback (p50/p99; goal <= 5 ms), when rosmaster is installed,
-  * SAC + RAD training updates per second (batch 128) with the training options' network.
+  * SAC + RAD training updates per second (batch 128) with the training options' network, for the
+    model's observation version (a polar-v2 model: 4 image channels).
 
 Usage: python bench/bench_sac.py [--model PATH] [--calls 1000] [--updates 100] [--skip-ros] [--skip-training]
 """
@@ -44,7 +45,8 @@ def bench_actor(model: Path, calls: int) -> None:
     policy = load_policy(model)
     request = reference_request()
     costmap = Costmap(reference_costmap(), request.costmap_resolution, request.costmap_origin_x, request.costmap_origin_y)
-    obs = build_observation(costmap, (request.robot_x, request.robot_y, request.robot_yaw), (request.goal_x, request.goal_y), (0.3, 0.0), policy.spec)
+    past = (costmap,) * (policy.spec.history_frames - 1)
+    obs = build_observation(costmap, (request.robot_x, request.robot_y, request.robot_yaw), (request.goal_x, request.goal_y), (0.3, 0.0), policy.spec, past)
     image = torch.from_numpy(obs.image[None])
     vector = torch.from_numpy(obs.vector[None])
     times = []
@@ -62,7 +64,7 @@ def bench_actor(model: Path, calls: int) -> None:
         t0 = time.perf_counter()
         handler.compute(request)
         times.append(time.perf_counter() - t0)
-    print(f"handler (validate + polar observation + inference): {percentiles_ms(times)}")
+    print(f"handler (validate + polar observation ({policy.observation_version}) + inference): {percentiles_ms(times)}")
 
 
 def bench_round_trip(model: Path, calls: int) -> None:
@@ -85,18 +87,18 @@ def bench_round_trip(model: Path, calls: int) -> None:
     print(f"service round trip on loopback (persistent connection): {percentiles_ms(times)}")
 
 
-def bench_training(updates: int, threads: int) -> None:
+def bench_training(updates: int, threads: int, image_shape: tuple[int, int, int] = (2, 48, 30)) -> None:
     """SAC + RAD updates per second on random batches of the training shapes."""
     from sac_inference.train import SacAgent, TrainOptions
 
     torch.set_num_threads(threads)
     options = TrainOptions()
-    agent = SacAgent(options, (2, 48, 30))
+    agent = SacAgent(options, image_shape)
     generator = torch.Generator().manual_seed(0)
     b = options.batch_size
     batch = {
-        "image": torch.rand(b, 2, 48, 30),
-        "next_image": torch.rand(b, 2, 48, 30),
+        "image": torch.rand(b, *image_shape),
+        "next_image": torch.rand(b, *image_shape),
         "vector": torch.rand(b, 5),
         "next_vector": torch.rand(b, 5),
         "action": torch.rand(b, 2) * 2 - 1,
@@ -110,7 +112,7 @@ def bench_training(updates: int, threads: int) -> None:
     for _ in range(updates):
         agent.update(batch, generator)
     elapsed = time.perf_counter() - t0
-    print(f"training updates/s (batch {b}, {threads} threads, drq_k={options.drq_k}, drq_m={options.drq_m}): {updates / elapsed:.1f}")
+    print(f"training updates/s (batch {b}, image {image_shape}, {threads} threads, drq_k={options.drq_k}, drq_m={options.drq_m}): {updates / elapsed:.1f}")
 
 
 def main() -> None:
@@ -132,7 +134,7 @@ def main() -> None:
         else:
             bench_round_trip(args.model, args.calls)
     if not args.skip_training:
-        bench_training(args.updates, args.training_threads)
+        bench_training(args.updates, args.training_threads, load_policy(args.model).spec.image_shape)
 
 
 if __name__ == "__main__":

@@ -74,7 +74,7 @@ class HandoverParams:
     lidar: LidarParams = field(default_factory=LidarParams)
     goal_rule: str = "mixed"
     goal_tolerance: float = 0.3
-    max_steps: int = 300
+    max_steps: int = 250
     lost_distance: float = 3.0
     track_unknown_probability: float = 0.5
     no_static_layer_probability: float = 0.3
