@@ -48,7 +48,7 @@ def plot_learning_curve(log_path: str | Path, output: str | Path, title: str | N
                 axis.plot(xs, ys, style, label=f"{source} ({'last 100 episodes' if source == 'train' else 'validation episodes'})", markersize=3)
         axis.set_ylabel(label)
         axis.grid(True, alpha=0.3)
-        axis.legend(loc="lower right", fontsize=8)
+        axis.legend(loc="best", fontsize=8)
     top.set_ylim(-0.02, 1.02)
     bottom.set_xlabel("environment steps")
     fig.suptitle(title or f"SACPlanner training: {Path(log_path).parent.name}")
