@@ -257,6 +257,7 @@ class WorldGenerator:
         return True
 
     def _unmapped_obstacle(self, grid: np.ndarray, rng: np.random.Generator, path: np.ndarray, cumulative: np.ndarray) -> bool:
+        """Draw a disc or box on the plan (up to 0.3 m to its side); False if the plan is too short."""
         total = float(cumulative[-1])
         if total < 2.5:
             return False
@@ -351,7 +352,10 @@ class WorldGenerator:
             )
         raise RuntimeError(f"no solvable hand-over world in {max_attempts} draws (layout {layout!r})")
 
-    def _appearing(self, rng, difficulty, true, path, cumulative, start, goal) -> tuple[AppearingObstacle, ...]:
+    def _appearing(
+        self, rng: np.random.Generator, difficulty: float, true: np.ndarray, path: np.ndarray, cumulative: np.ndarray, start: np.ndarray, goal: np.ndarray
+    ) -> tuple[AppearingObstacle, ...]:
+        """At most one obstacle to appear on the plan, kept only if the world stays solvable with it."""
         p = self.params
         total = float(cumulative[-1])
         if total < 3.0 or rng.random() >= p.appearing_probability * difficulty:

@@ -12,6 +12,7 @@ after the first blocked stretch (``after_blocked``); with every waypoint blocked
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -76,7 +77,7 @@ class PlanFollower:
         """Distance (m) from (x, y) to the nearest plan point."""
         return float(np.min(np.hypot(self.plan[:, 0] - x, self.plan[:, 1] - y)))
 
-    def waypoints(self, costmap_contains) -> np.ndarray:
+    def waypoints(self, costmap_contains: Callable[[float, float], bool]) -> np.ndarray:
         """(N <= num_waypoints, 2) waypoints from the current nearest point; ``costmap_contains(x, y)`` says if a point is on the local costmap."""
         p = self.params
         out = []
