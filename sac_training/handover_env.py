@@ -31,7 +31,6 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
-from scipy import ndimage
 
 from hlp_common.costmap import Costmap
 from hlp_common.inflation import footprint_radii
@@ -43,7 +42,7 @@ from nav_sim.robot import JACKAL_FOOTPRINT, RobotParams, RobotState, step_robot,
 from sac_inference.env import EnvConfig, SacPlannerEnv
 from sac_inference.frame_history import FrameHistory
 from sac_inference.observation import VECTOR_LIMIT, VECTOR_SIZE, build_observation, goal_in_robot_frame
-from sac_inference.reward import gaussian_kernel, step_reward
+from sac_inference.reward import gaussian_kernel, proximity_penalty, step_reward
 from sac_training.handover_world import AppearingObstacle, HandoverWorld, WorldGenerator, WorldParams
 from sac_training.waypoints import GOAL_RULES, PlanFollower, WaypointParams, sac_goal, waypoint_blocked
 
@@ -170,7 +169,7 @@ class HandoverEnv(gym.Env):
         self.lidar = Lidar(self.params.lidar, true_map)
         self.local_costmap = LocalCostmap(costmap_params, self.robot.footprint, known_map if costmap_params.use_static_layer else None)
         self.checker = CollisionChecker(true_map, self.circumscribed)
-        self._static_g = ndimage.correlate(world.true_occupied.astype(np.float32), self._kernel.astype(np.float32), mode="constant")
+        self._occupancy = world.true_occupied.astype(np.float32)
         self.follower = PlanFollower(world.plan, self.params.waypoints)
         self.appeared: list[AppearingObstacle] = []
         self.state = RobotState(*world.start, v=float(velocity[0]), w=float(velocity[1]))
@@ -222,8 +221,7 @@ class HandoverEnv(gym.Env):
         res = self.world.resolution
         s = self.state
         mx, my = math.floor(s.x / res), math.floor(s.y / res)
-        h, w = self._static_g.shape
-        value = float(self._static_g[my, mx]) if 0 <= mx < w and 0 <= my < h else 0.0
+        value = proximity_penalty(self._occupancy, res, s.x, s.y, self._kernel)
         centres, radii = self.discs()
         cx, cy = (mx + 0.5) * res, (my + 0.5) * res
         reach = self._kernel.shape[0] // 2 * res * math.sqrt(2.0)

@@ -162,3 +162,16 @@ def test_mixed_environment_draws_both_kinds_from_the_episode_stream() -> None:
     assert kinds == again and set(kinds) == {"handover", "synthetic"}
     with pytest.raises(ValueError, match="handover_fraction"):
         MixedEnv(dataclasses.replace(config, handover_fraction=2.0))
+
+
+def test_proximity_penalty_counts_walls_and_people_near_the_robot() -> None:
+    env = HandoverEnv(V2)
+    env.load_world(open_world())
+    assert env.proximity() == 0.0  # nothing within 0.5 m
+    env.load_world(open_world([Walker(0.25, walk_polyline(np.array([[3.0, 6.9]]), 1.0, 0.0))]))
+    near_person = env.proximity()
+    assert 0.0 < near_person <= V2.reward.kernel_weight
+    world = open_world()
+    world.true_occupied[:, 62:64] = True  # a wall 0.1-0.2 m beside x = 3.0 (cells 62-63 span 3.1-3.2 m)
+    env.load_world(world)
+    assert env.proximity() > near_person
