@@ -46,9 +46,10 @@ catkin_python_setup()
 # ---------------------------------------------------------------------------------------------
 # Interfaces
 # ---------------------------------------------------------------------------------------------
+add_message_files(FILES HybridMode.msg)
 add_service_files(FILES SacCommand.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
-generate_dynamic_reconfigure_options(cfg/DWAPlanner.cfg)
+generate_dynamic_reconfigure_options(cfg/DWAPlanner.cfg cfg/HybridPlanner.cfg)
 
 if(HLP_USE_COMPAT)
   set(HLP_EXPORTED_INCLUDE_DIRS hybrid_local_planner/ros/include hybrid_local_planner/compat/include)

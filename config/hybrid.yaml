@@ -1,0 +1,20 @@
+# The hybrid's own parameters (cfg/HybridPlanner.cfg), at their defaults. Load under
+# ~/<planner name>/hybrid/ (e.g. move_base/HybridPlannerROS/hybrid); the DWA parameters stay
+# one level up, under ~/<planner name>/, as DWAPlannerROS's.
+# mode: hybrid                  # hybrid | dwa | sac (SACPlannerROS ignores it: always sac)
+num_waypoints: 8
+waypoint_spacing: 0.0           # 0: local window radius / num_waypoints (0.375 m on a 6 x 6 m costmap)
+clearance_cost_threshold: 253   # inscribed
+unknown_is_blocked: false
+filter_window: 3                # n
+filter_threshold: 1.0           # tau: all of the last n verdicts blocked
+sac_goal_rule: first_free       # first_free | first_free_after_blocked
+sac_timeout: 0.025              # s from the start of the cycle
+sac_service: /sac_planner_service/sac_command
+sac_reconnect_period: 0.5       # s between look-ups of a missing service
+guard_rollout: false
+guard_horizon: 1.0
+guard_replacement: dwa          # dwa | stop
+progress_watchdog: false
+stuck_timeout: 5.0
+progress_distance: 0.2
