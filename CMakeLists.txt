@@ -113,9 +113,14 @@ add_library(hybrid_local_planner
   hybrid_local_planner/ros/src/dwa_parameters_ros.cpp
   hybrid_local_planner/ros/src/local_planner_inputs.cpp
   hybrid_local_planner/ros/src/odometry_subscriber.cpp
-  hybrid_local_planner/ros/src/ros_conversions.cpp)
+  hybrid_local_planner/ros/src/ros_conversions.cpp
+  hybrid_local_planner/ros/src/sac_service_client.cpp
+  hybrid_local_planner/ros/src/hybrid_parameters_ros.cpp
+  hybrid_local_planner/ros/src/hybrid_debug_publisher.cpp
+  hybrid_local_planner/ros/src/hybrid_planner_ros.cpp
+  hybrid_local_planner/ros/src/sac_planner_ros.cpp)
 target_link_libraries(hybrid_local_planner hybrid_local_planner_core ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
-add_dependencies(hybrid_local_planner ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
+add_dependencies(hybrid_local_planner ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 # ProbePlanner: a diagnostic plugin whose command reports what it was given (plan size, cost
 # under the robot, footprint size, yaw); the harness rostests use it, and it helps check the
@@ -163,6 +168,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/harness_unknown_plugin.test)
   add_rostest(test/ros/nav_sim_bridge.test)
   add_rostest(test/ros/sac_service.test)
+  add_rostest_gtest(test_sac_service_client test/ros/sac_service_client.test test/ros/test_sac_service_client.cpp)
+  target_link_libraries(test_sac_service_client hybrid_local_planner ${catkin_LIBRARIES})
   if(HLP_USE_COMPAT)
     # These feed the local costmap raw-cost grids on a topic, which only the bundled
     # Costmap2DROS reads; the real one builds its grid from layer plugins.
@@ -170,5 +177,8 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/harness_bad_input.test)
     add_rostest(test/ros/dwa_drives_to_goal.test)
     add_rostest(test/ros/dwa_bad_input.test)
+    add_rostest(test/ros/hybrid_switching.test)
+    add_rostest(test/ros/hybrid_sac_killed.test)
+    add_rostest(test/ros/hybrid_slow_sac.test)
   endif()
 endif()
