@@ -44,16 +44,18 @@ class SacServiceKilled(unittest.TestCase):
 
         rosnode.kill_nodes([SERVICE_NODE])
         killed_at = self.recorder.snapshot()[-1].cycle
-        time.sleep(3.0)
+        time.sleep(5.0)
         after = [m for m in self.recorder.snapshot() if m.cycle > killed_at + 1]
         self.assertGreaterEqual(len(after), 8, "the planner stopped cycling after the service died")
         self.assertEqual([m.mode for m in after if m.mode != "dwa"], [], "someone other than DWA drove")
         self.assertTrue(all(m.reason == "sac_fallback" and m.fallback for m in after), [m.reason for m in after])
-        self.assertTrue(all(m.sac_status in ("failed", "unavailable") for m in after), [m.sac_status for m in after])
+        # A dying process may hold its socket for a while: its calls end late until the connection drops.
+        self.assertTrue(all(m.sac_status in ("late", "failed", "unavailable") for m in after), [m.sac_status for m in after])
+        self.assertIn(after[-1].sac_status, ("failed", "unavailable"), "the dead service was never noticed")
         self.assertTrue(all(m.valid == m.dwa_valid for m in after))
         counts = [m.fallback_count for m in after]
         self.assertEqual(counts, list(range(counts[0], counts[0] + len(counts))), "fallbacks not counted per cycle")
-        self.assertIn("sac_command", after[-1].sac_message)
+        self.assertIn(SERVICE_NODE + "/sac_command", after[-1].sac_message)
 
         script = roslib.packages.find_node("hybrid_local_planner", "sac_service_node")
         self.assertTrue(script, "sac_service_node not found")
