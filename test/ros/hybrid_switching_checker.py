@@ -47,8 +47,12 @@ class HybridSwitching(unittest.TestCase):
         self.assertTrue(all(m.configured_mode == "hybrid" for m in messages))
         self.assertEqual(switching_violations(messages), [])
 
+        first_turn = next((i for i, m in enumerate(messages) if m.reason in ("path_blocked", "sac_fallback")), None)
+        self.assertIsNotNone(first_turn, f"the path never counted as blocked; {summary}")
+        self.assertEqual(messages[first_turn].sac_status, "ok",
+                         f"the SAC service was not answering when the obstacle came: {messages[first_turn].sac_message}")
         first_sac = next((i for i, m in enumerate(messages) if m.mode == "sac"), None)
-        self.assertIsNotNone(first_sac, f"SAC never drove; {summary}")
+        self.assertEqual(first_sac, first_turn, f"SAC did not drive at the first blocked turn; {summary}")
         self.assertGreaterEqual(first_sac, 3)
         before = messages[first_sac - 3 : first_sac + 1]
         self.assertEqual([m.clearance_blocked for m in before], [False, True, True, True])
