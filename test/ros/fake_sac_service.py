@@ -4,7 +4,8 @@
 Private parameters: ~service_name (default "~sac_command"), ~behaviour (initial, default
 "forward"), ~delay (s, for "slow", default 0.3). The topic ~behaviour (std_msgs/String) switches
 it: "forward" (0.2 m/s, 0.1 rad/s), "nan", "absurd" (1e6 m/s, -1e6 rad/s), "reject", "slow"
-(forward after ~delay) or "absent" (the service is shut down until another behaviour comes).
+(forward after ~delay) or "absent" (the service is unregistered until another behaviour comes, and
+calls on connections made before fail, as they would on a dead node).
 """
 
 from __future__ import annotations
@@ -48,6 +49,8 @@ class FakeSacService:
             behaviour = self.behaviour
             self.calls += 1
         reply = SacCommandResponse(success=True, linear_velocity=0.2, angular_velocity=0.1, inference_time_s=0.001, model_id="fake")
+        if behaviour == "absent":
+            raise rospy.ServiceException("the service is gone")
         if behaviour == "nan":
             reply.linear_velocity = float("nan")
         elif behaviour == "absurd":

@@ -11,9 +11,8 @@ import math
 
 import rospy
 from geometry_msgs.msg import PoseStamped
-from nav_msgs.msg import OccupancyGrid, Path
-
 from harness_fixture import ROBOT_X, ROBOT_Y, ROBOT_YAW
+from nav_msgs.msg import OccupancyGrid, Path
 
 SIZE, RES, ORIGIN = 80, 0.05, (-1.0, 0.0)
 BOX_AHEAD, BOX_HALF, INSCRIBED = 0.7, 0.1, 0.225

@@ -11,12 +11,11 @@ import subprocess
 import time
 import unittest
 
-import rosnode
+import hybrid_fixture
 import roslib.packages
+import rosnode
 import rospy
 import rostest
-
-import hybrid_fixture
 from harness_fixture import HarnessFixture
 from hybrid_mode_recorder import ModeRecorder
 

@@ -7,14 +7,14 @@ a later cycle), the wait for SAC must end at the deadline, and the control rate 
 
 from __future__ import annotations
 
+import itertools
 import statistics
 import time
 import unittest
 
+import hybrid_fixture
 import rospy
 import rostest
-
-import hybrid_fixture
 from harness_fixture import HarnessFixture
 from hybrid_mode_recorder import ModeRecorder
 
@@ -46,7 +46,7 @@ class SlowSacService(unittest.TestCase):
         counts = [m.fallback_count for m in blocked]
         self.assertEqual(counts, list(range(counts[0], counts[0] + len(counts))))
         stamps = [m.header.stamp.to_sec() for m in blocked]
-        interval = statistics.median(b - a for a, b in zip(stamps, stamps[1:]))
+        interval = statistics.median(b - a for a, b in itertools.pairwise(stamps))
         self.assertLess(abs(interval - period), 0.25 * period, f"control period {interval:.3f} s, wanted {period:.3f} s")
 
 

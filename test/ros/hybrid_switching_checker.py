@@ -13,9 +13,8 @@ import unittest
 
 import rospy
 import rostest
-from std_msgs.msg import String
-
 from hybrid_mode_recorder import ModeRecorder, switching_violations
+from std_msgs.msg import String
 
 MODE_TOPIC = "/move_base/HybridPlannerROS/mode"
 
