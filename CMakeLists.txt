@@ -128,6 +128,10 @@ add_dependencies(hybrid_local_planner ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}
 add_library(hybrid_local_planner_test_plugins test/ros/probe_planner.cpp)
 target_link_libraries(hybrid_local_planner_test_plugins ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
 
+# The hybrid cycle benchmark (run it through bench/bench_hybrid_cycle.py).
+add_executable(bench_hybrid_cycle bench/bench_hybrid_cycle.cpp)
+target_link_libraries(bench_hybrid_cycle hybrid_local_planner ${catkin_LIBRARIES})
+
 add_executable(local_planner_harness hybrid_local_planner/ros/src/local_planner_harness_node.cpp)
 target_link_libraries(local_planner_harness hybrid_local_planner_ros ${catkin_LIBRARIES})
 

@@ -68,6 +68,9 @@ struct SacServiceClient::Shared
   std::string service_name;
   double reconnect_period = 0.5;
 
+  // Keeps the node started (service look-ups need it) for as long as the worker runs.
+  std::unique_ptr<ros::NodeHandle> node;
+
   // Worker-only.
   ros::ServiceClient client;
   bool have_client = false;
@@ -93,7 +96,7 @@ SacAnswer SacServiceClient::Shared::call(SacCommand::Request& request, const std
     next_lookup = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(reconnect_period));
     if (!ros::service::exists(name, false))
       return failure(SacAnswerStatus::kNoService, "service " + name + " is not available");
-    client = ros::NodeHandle().serviceClient<SacCommand>(name, true);
+    client = node->serviceClient<SacCommand>(name, true);
     client_service = name;
     have_client = true;
   }
@@ -173,6 +176,7 @@ SacServiceClient::SacServiceClient(const std::string& service_name, double recon
   : shared_(std::make_shared<Shared>()), service_name_(ros::names::resolve(service_name))
 {
   shared_->service_name = service_name_;
+  shared_->node.reset(new ros::NodeHandle());
   shared_->reconnect_period = (std::isfinite(reconnect_period) && reconnect_period > 0.0) ? reconnect_period : 0.5;
   std::shared_ptr<Shared> shared = shared_;
   worker_ = std::thread([shared]() { shared->run(); });
