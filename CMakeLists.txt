@@ -139,7 +139,7 @@ install(TARGETS hybrid_local_planner hybrid_local_planner_ros hybrid_local_plann
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
+install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
 install(FILES hybrid_local_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES test/ros/test_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/ros)
 catkin_install_python(PROGRAMS scripts/check_dwa_reference scripts/nav_sim scripts/nav_sim_bridge

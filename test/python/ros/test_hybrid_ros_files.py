@@ -1,0 +1,57 @@
+"""The hybrid's launch, config and RViz files refer to what exists and agree with cfg/HybridPlanner.cfg."""
+
+from __future__ import annotations
+
+import re
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+import yaml
+from hybrid_local_planner.cfg import HybridPlannerConfig
+
+REPO_ROOT = Path(__file__).resolve().parents[3]
+PLANNER_TOPICS = {"mode", "waypoints", "clearance_path", "blocked_point", "sac_goal", "global_plan", "local_plan"}
+LAUNCH_FILES = ["hybrid_sim_demo.launch", "move_base_hybrid.launch"]
+FIND = re.compile(r"\$\(find hybrid_local_planner\)/([^\s\"]+)")
+
+
+def test_hybrid_yaml_holds_cfg_parameters_at_their_defaults() -> None:
+    values = yaml.safe_load((REPO_ROOT / "config" / "hybrid.yaml").read_text())
+    assert values, "config/hybrid.yaml is empty"
+    for name, value in values.items():
+        assert name in HybridPlannerConfig.defaults, f"{name} is not a HybridPlanner.cfg parameter"
+        assert HybridPlannerConfig.defaults[name] == value, name
+    # Everything but the mode (which SACPlannerROS would refuse) and the button is written out.
+    assert set(HybridPlannerConfig.defaults) - set(values) == {"mode", "restore_defaults"}
+
+
+@pytest.mark.parametrize("launch", LAUNCH_FILES)
+def test_launch_files_refer_to_files_that_exist(launch: str) -> None:
+    text = (REPO_ROOT / "launch" / launch).read_text()
+    ET.fromstring(text)
+    for relative in FIND.findall(text):
+        assert (REPO_ROOT / relative).exists(), f"{launch}: {relative} does not exist"
+
+
+def test_demo_feeds_the_harness_from_the_simulator() -> None:
+    root = ET.parse(REPO_ROOT / "launch" / "hybrid_sim_demo.launch").getroot()
+    harness = next(n for n in root.iter("node") if n.get("type") == "local_planner_harness")
+    params = {p.get("name"): p.get("value") for p in harness.findall("param")}
+    assert params["plan_topic"] == "/nav_sim_bridge/plan"
+    assert params["local_costmap/costmap_topic"] == "/nav_sim_bridge/local_costmap"
+    assert params["base_local_planner"] == "hybrid_local_planner/$(arg planner)"
+
+
+def test_rviz_shows_every_planner_topic() -> None:
+    config = yaml.safe_load((REPO_ROOT / "rviz" / "hybrid.rviz").read_text())
+    topics = {d.get("Topic") for d in config["Visualization Manager"]["Displays"]}
+    shown = {t.rsplit("/", 1)[1] for t in topics if t and t.startswith("/move_base/HybridPlannerROS/")}
+    assert shown == PLANNER_TOPICS - {"mode"}
+    assert "/move_base/local_costmap/costmap" in topics
+
+
+def test_plugins_are_exported() -> None:
+    root = ET.parse(REPO_ROOT / "hybrid_local_planner_plugins.xml").getroot()
+    names = {c.get("name") for c in root.iter("class")}
+    assert {"hybrid_local_planner/HybridPlannerROS", "hybrid_local_planner/SACPlannerROS"} <= names
