@@ -119,8 +119,12 @@ add_library(hybrid_local_planner
   hybrid_local_planner/ros/src/hybrid_parameters_ros.cpp
   hybrid_local_planner/ros/src/hybrid_debug_publisher.cpp
   hybrid_local_planner/ros/src/hybrid_planner_ros.cpp
-  hybrid_local_planner/ros/src/sac_planner_ros.cpp)
-target_link_libraries(hybrid_local_planner hybrid_local_planner_core ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
+  hybrid_local_planner/ros/src/sac_planner_ros.cpp
+  hybrid_local_planner/ros/src/nav_core_classical_planner.cpp)
+target_link_libraries(hybrid_local_planner hybrid_local_planner_core hybrid_local_planner_ros ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
+if(HLP_USE_COMPAT)
+  target_compile_definitions(hybrid_local_planner PRIVATE HYBRID_LOCAL_PLANNER_COMPAT_NAV_CORE)
+endif()
 add_dependencies(hybrid_local_planner ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 # ProbePlanner: a diagnostic plugin whose command reports what it was given (plan size, cost
@@ -194,5 +198,6 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/hybrid_slow_sac.test)
     add_rostest(test/ros/hybrid_bad_input.test)
     add_rostest(test/ros/sac_planner.test)
+    add_rostest(test/ros/hybrid_wraps_plugin.test)
   endif()
 endif()

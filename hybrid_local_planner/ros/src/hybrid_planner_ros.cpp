@@ -36,6 +36,7 @@ HybridPlannerROS::HybridPlannerROS(std::string label, const hybrid::PlannerMode*
   , tf_(nullptr)
   , costmap_ros_(nullptr)
   , dwa_(nullptr)
+  , wrapped_(nullptr)
   , last_driver_(hybrid::Driver::kStop)
 {
 }
@@ -75,11 +76,34 @@ void HybridPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, costmap
     startup_warnings_.push_back(hybrid_nh.resolveName("mode") + " is ignored: " + label_ + " always runs in mode '" +
                                 hybrid::plannerModeName(forced_mode_) + "'");
 
-  std::unique_ptr<hybrid::DwaClassicalPlanner> dwa(new hybrid::DwaClassicalPlanner());
-  dwa_ = dwa.get();
-  for (const auto& warning : dwa_->dwa().setSimPeriod(private_params_.sim_period))
-    startup_warnings_.push_back(warning);
-  planner_.reset(new hybrid::HybridPlanner(std::move(dwa)));
+  std::unique_ptr<hybrid::ClassicalPlanner> classical;
+  std::string classical_name;
+  planner_nh.param("classical_planner", classical_name, std::string());
+  if (!classical_name.empty())
+  {
+    try
+    {
+      // Limits and goal tolerance come with the DWA parameters below (reconfigureDwa).
+      std::unique_ptr<NavCoreClassicalPlanner> wrapped(new NavCoreClassicalPlanner(
+          classical_name, name, tf, costmap_ros, hybrid::VelocityLimits(), private_params_.sim_period, 0.1));
+      wrapped_ = wrapped.get();
+      classical = std::move(wrapped);
+    }
+    catch (const pluginlib::PluginlibException& ex)
+    {
+      startup_warnings_.push_back("cannot load classical_planner '" + classical_name + "' (" + ex.what() +
+                                  "); using our DWA instead");
+    }
+  }
+  if (!classical)
+  {
+    std::unique_ptr<hybrid::DwaClassicalPlanner> dwa(new hybrid::DwaClassicalPlanner());
+    dwa_ = dwa.get();
+    for (const auto& warning : dwa_->dwa().setSimPeriod(private_params_.sim_period))
+      startup_warnings_.push_back(warning);
+    classical = std::move(dwa);
+  }
+  planner_.reset(new hybrid::HybridPlanner(std::move(classical)));
   std::string service;
   double reconnect_period = 0.5;
   hybrid_nh.param("sac_service", service, std::string("/sac_planner_service/sac_command"));
@@ -97,8 +121,10 @@ void HybridPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, costmap
     ROS_WARN("%s: %s", label_.c_str(), warning.c_str());
   publishParameterWarnings();
   initialized_ = true;
-  ROS_INFO("%s %s: mode %s, control period %.3f s, SAC from %s (timeout %.3f s), odometry from %s", label_.c_str(),
-           name_.c_str(), hybrid::plannerModeName(planner_->parameters().mode), dwa_->controlPeriod(),
+  ROS_INFO("%s %s: mode %s, classical side %s, control period %.3f s, SAC from %s (timeout %.3f s), odometry "
+           "from %s",
+           label_.c_str(), name_.c_str(), hybrid::plannerModeName(planner_->parameters().mode),
+           wrapped_ ? wrapped_->lookupName().c_str() : "our DWA", planner_->classical().controlPeriod(),
            sac_client_->serviceName().c_str(), planner_->parameters().sac_timeout, inputs_->odometry().topic().c_str());
 }
 
@@ -115,7 +141,16 @@ void HybridPlannerROS::reconfigureDwa(DWAPlannerConfig& config, uint32_t /*level
     config.restore_defaults = false;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  dwa_warnings_ = dwa_->dwa().setParameters(toDwaParameters(config, private_params_));
+  const dwa::DwaParameters params = toDwaParameters(config, private_params_);
+  if (dwa_)
+  {
+    dwa_warnings_ = dwa_->dwa().setParameters(params);
+  }
+  else
+  {
+    dwa_warnings_.clear();
+    wrapped_->setLimits(hybrid::velocityLimitsOf(params), private_params_.sim_period, params.xy_goal_tolerance);
+  }
   for (const auto& warning : dwa_warnings_)
     ROS_WARN("%s %s: %s", label_.c_str(), name_.c_str(), warning.c_str());
   if (initialized_)
@@ -177,6 +212,8 @@ bool HybridPlannerROS::setPlan(const std::vector<geometry_msgs::PoseStamped>& pl
   }
   std::lock_guard<std::mutex> lock(mutex_);
   std::string error;
+  if (wrapped_ && !wrapped_->setRosPlan(plan))
+    warnThrottled(wrapped_->lookupName() + " refused the plan");
   // The core needs the plan in the costmap frame; each cycle re-expresses it.
   planner_->setPlan(inputs_->setPlan(plan, error));
   has_plan_ = !plan.empty();
@@ -213,7 +250,9 @@ hybrid::HybridDecision HybridPlannerROS::failedDecision(const std::string& reaso
 
 void HybridPlannerROS::publishPlans(const hybrid::HybridDecision& decision)
 {
-  // DWA's topics, as DWAPlannerROS publishes them.
+  // DWA's topics, as DWAPlannerROS publishes them (a wrapped planner publishes its own).
+  if (!dwa_)
+    return;
   const dwa::CycleResult& result = dwa_->lastResult();
   const std::string frame = inputs_->globalFrame();
   if (decision.dwa.goal_handling)
@@ -240,8 +279,11 @@ void HybridPlannerROS::logDecision(const hybrid::HybridDecision& decision)
 {
   if (decision.driver != last_driver_)
   {
-    ROS_INFO("%s: %s drives (%s)", label_.c_str(), hybrid::driverName(decision.driver),
-             decision.message.empty() ? hybrid::modeReasonName(decision.reason) : decision.message.c_str());
+    const char* why = decision.message.empty() ? hybrid::modeReasonName(decision.reason) : decision.message.c_str();
+    if (decision.driver == hybrid::Driver::kStop)
+      ROS_INFO("%s: zero velocity (%s)", label_.c_str(), why);
+    else
+      ROS_INFO("%s: %s drives (%s)", label_.c_str(), hybrid::driverName(decision.driver), why);
     last_driver_ = decision.driver;
   }
   if (decision.sac.outage_started)

@@ -13,6 +13,9 @@
  * - ~/<name>/...: every DWAPlanner.cfg parameter, names and defaults unchanged (a DWAPlannerROS
  *   block works under the new name), plus DWAPlannerROS's private ones (odom_topic, ...).
  * - ~/<name>/hybrid/...: the hybrid's own (cfg/HybridPlanner.cfg, dynamic_reconfigure).
+ * - ~/<name>/classical_planner (string, ""): empty runs our DWA core; a pluginlib name (e.g.
+ *   "dwa_local_planner/DWAPlannerROS") runs that nav_core planner instead (see
+ *   nav_core_classical_planner.h for what the cycle then takes from it).
  *
  * Topics under ~/<name>/: mode (HybridMode), waypoints and clearance_path (nav_msgs/Path),
  * blocked_point (PointStamped), sac_goal (PoseStamped), global_plan and local_plan (DWA's),
@@ -41,6 +44,7 @@
 #include "hybrid_local_planner/ros/dwa_parameters_ros.h"
 #include "hybrid_local_planner/ros/hybrid_debug_publisher.h"
 #include "hybrid_local_planner/ros/local_planner_inputs.h"
+#include "hybrid_local_planner/ros/nav_core_classical_planner.h"
 #include "hybrid_local_planner/ros/sac_service_client.h"
 
 namespace hybrid_local_planner
@@ -116,7 +120,8 @@ private:
   std::vector<std::string> hybrid_warnings_;
 
   std::mutex mutex_;
-  hybrid::DwaClassicalPlanner* dwa_;  ///< owned by planner_
+  hybrid::DwaClassicalPlanner* dwa_;          ///< owned by planner_; null when another planner is wrapped
+  NavCoreClassicalPlanner* wrapped_;          ///< owned by planner_; null with our DWA
   std::unique_ptr<hybrid::HybridPlanner> planner_;
   std::shared_ptr<SacServiceClient> sac_client_;
   bool has_plan_ = false;
