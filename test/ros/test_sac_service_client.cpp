@@ -48,7 +48,7 @@ public:
 
   std::atomic<Behaviour> behaviour{ Behaviour::kEcho };
   std::atomic<int> calls{ 0 };
-  std::chrono::milliseconds delay{ 300 };
+  std::chrono::milliseconds delay{ 300 };  // of kSlow; set before switching to it
 
 private:
   bool handle(SacCommand::Request& request, SacCommand::Response& response)
@@ -198,6 +198,30 @@ TEST(SacServiceClient, ALateAnswerIsNeverHandedToALaterCycle)
   answer = ask(client, requestWithGoal(0.7), 1.0);
   ASSERT_EQ(answer.status, SacAnswerStatus::kOk) << answer.error;
   EXPECT_DOUBLE_EQ(answer.linear_velocity, 0.7);
+}
+
+TEST(SacServiceClient, AStalledCallIsAbandonedAndTheClientReconnects)
+{
+  FakeSacService service;
+  service.delay = std::chrono::milliseconds(2500);
+  SacServiceClient client(kService, 0.1, 0.3);
+  ASSERT_EQ(askUntilOk(client, requestWithGoal(0.1), 5.0).status, SacAnswerStatus::kOk);
+
+  service.behaviour = FakeSacService::Behaviour::kSlow;
+  EXPECT_EQ(ask(client, requestWithGoal(0.2), 0.05).status, SacAnswerStatus::kLate);
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  // On the wire for longer than 0.3 s: this request is not sent, and the stalled call is cut.
+  EXPECT_EQ(ask(client, requestWithGoal(0.3), 0.05).status, SacAnswerStatus::kBusy);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const SacAnswer answer = ask(client, requestWithGoal(0.4), 0.05);
+  EXPECT_NE(answer.status, SacAnswerStatus::kBusy) << "the stalled call still holds the client";
+  EXPECT_FALSE(client.connected());
+
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // the fake's handler ends
+  service.behaviour = FakeSacService::Behaviour::kEcho;
+  const SacAnswer back = askUntilOk(client, requestWithGoal(0.5), 5.0);
+  ASSERT_EQ(back.status, SacAnswerStatus::kOk) << back.error;
+  EXPECT_DOUBLE_EQ(back.linear_velocity, 0.5);
 }
 
 TEST(SacServiceClient, ReconnectsWhenTheServiceComesBack)

@@ -1,5 +1,7 @@
 #include "hybrid_local_planner/ros/hybrid_planner_ros.h"
 
+#include <algorithm>
+
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/String.h>
 
@@ -183,7 +185,8 @@ void HybridPlannerROS::reconfigureHybrid(HybridPlannerConfig& config, uint32_t /
   }
   config.sac_goal_rule = hybrid::sacGoalRuleName(params.sac_goal_rule);
   config.guard_replacement = hybrid::guardReplacementName(params.guard_replacement);
-  sac_client_->setService(config.sac_service, config.sac_reconnect_period);
+  // A call unanswered for this long is cut (a hung or dying node): 1 s, or 4 timeouts when longer.
+  sac_client_->setService(config.sac_service, config.sac_reconnect_period, std::max(1.0, 4.0 * params.sac_timeout));
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& warning : planner_->setParameters(params))
     warnings.push_back(warning);

@@ -67,6 +67,9 @@ struct SacServiceClient::Shared
   bool connected = false;
   std::string service_name;
   double reconnect_period = 0.5;
+  double stall_timeout = 1.0;
+  // The persistent client, shared so that a stalled call can be cut from the control thread.
+  ros::ServiceClient shared_client;
 
   // Keeps the node started (service look-ups need it) for as long as the worker runs.
   std::unique_ptr<ros::NodeHandle> node;
@@ -99,6 +102,8 @@ SacAnswer SacServiceClient::Shared::call(SacCommand::Request& request, const std
     client = node->serviceClient<SacCommand>(name, true);
     client_service = name;
     have_client = true;
+    std::lock_guard<std::mutex> lock(mutex);
+    shared_client = client;
   }
   SacCommand srv;
   srv.request = std::move(request);
@@ -109,6 +114,7 @@ SacAnswer SacServiceClient::Shared::call(SacCommand::Request& request, const std
     {
       std::lock_guard<std::mutex> lock(mutex);
       connected = false;
+      shared_client = ros::ServiceClient();
     }
     return failure(SacAnswerStatus::kFailed, "call to " + name + " failed (the service went away or refused the connection)");
   }
@@ -172,12 +178,13 @@ void SacServiceClient::Shared::run()
   answer_ready.notify_all();
 }
 
-SacServiceClient::SacServiceClient(const std::string& service_name, double reconnect_period)
+SacServiceClient::SacServiceClient(const std::string& service_name, double reconnect_period, double stall_timeout)
   : shared_(std::make_shared<Shared>()), service_name_(ros::names::resolve(service_name))
 {
   shared_->service_name = service_name_;
   shared_->node.reset(new ros::NodeHandle());
   shared_->reconnect_period = (std::isfinite(reconnect_period) && reconnect_period > 0.0) ? reconnect_period : 0.5;
+  shared_->stall_timeout = (std::isfinite(stall_timeout) && stall_timeout > 0.0) ? stall_timeout : 1.0;
   std::shared_ptr<Shared> shared = shared_;
   worker_ = std::thread([shared]() { shared->run(); });
 }
@@ -196,7 +203,7 @@ SacServiceClient::~SacServiceClient()
     worker_.detach();  // the call on the wire ends when the service answers or goes away
 }
 
-void SacServiceClient::setService(const std::string& service_name, double reconnect_period)
+void SacServiceClient::setService(const std::string& service_name, double reconnect_period, double stall_timeout)
 {
   std::lock_guard<std::mutex> lock(shared_->mutex);
   const std::string resolved = ros::names::resolve(service_name);
@@ -206,6 +213,8 @@ void SacServiceClient::setService(const std::string& service_name, double reconn
   shared_->service_name = service_name_;
   if (std::isfinite(reconnect_period) && reconnect_period > 0.0)
     shared_->reconnect_period = reconnect_period;
+  if (std::isfinite(stall_timeout) && stall_timeout > 0.0)
+    shared_->stall_timeout = stall_timeout;
 }
 
 bool SacServiceClient::connected() const
@@ -216,11 +225,19 @@ bool SacServiceClient::connected() const
 
 bool SacServiceClient::submitRequest(const SacCommand::Request& request)
 {
-  std::lock_guard<std::mutex> lock(shared_->mutex);
+  std::unique_lock<std::mutex> lock(shared_->mutex);
   shared_->awaited = false;
   if (shared_->in_flight)
   {
     shared_->skipped = true;
+    if (secondsBetween(shared_->in_flight_since, Clock::now()) > shared_->stall_timeout && shared_->shared_client)
+    {
+      // Dropping the connection ends the blocked call (as failed) on the worker.
+      ros::ServiceClient stalled = shared_->shared_client;
+      shared_->shared_client = ros::ServiceClient();
+      lock.unlock();
+      stalled.shutdown();
+    }
     return false;
   }
   shared_->skipped = false;

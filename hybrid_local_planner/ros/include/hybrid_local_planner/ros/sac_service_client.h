@@ -6,7 +6,9 @@
  * that thread and returns at once; awaitAnswer() waits for the answer until a deadline and never
  * longer. An answer that arrives after its deadline is dropped when it comes in: it is never
  * handed to a later cycle. Only one request is on the wire at a time: while an earlier one is
- * still unanswered a new submit() is answered "busy" at once. When the service is missing or
+ * still unanswered a new submit() is answered "busy" at once; a call still unanswered after
+ * `stall_timeout` (a hung or dying service node whose socket stays open) is abandoned: its
+ * connection is dropped, it ends as "failed", and the next request reconnects. When the service is missing or
  * its connection broke, the worker looks it up again at most every `reconnect_period` seconds
  * and reconnects when it is back; until then requests are answered "no_service" at once.
  */
@@ -78,8 +80,9 @@ public:
    * @param service_name Service to call, resolved in the node's namespace
    *        (e.g. "/sac_planner_service/sac_command").
    * @param reconnect_period Seconds between look-ups of a missing service (> 0).
+   * @param stall_timeout Seconds after which an unanswered call is abandoned (> 0).
    */
-  SacServiceClient(const std::string& service_name, double reconnect_period = 0.5);
+  SacServiceClient(const std::string& service_name, double reconnect_period = 0.5, double stall_timeout = 1.0);
   /**
    * Stops the worker. A call still on the wire after a second (a hung service) is left to end on
    * its own: the worker then owns everything it uses.
@@ -114,8 +117,8 @@ public:
     return service_name_;
   }
 
-  /** @brief Change the service and the look-up period; takes effect with the next request. */
-  void setService(const std::string& service_name, double reconnect_period);
+  /** @brief Change the service, the look-up period and the stall timeout; takes effect with the next request. */
+  void setService(const std::string& service_name, double reconnect_period, double stall_timeout);
 
   /** @brief Whether the persistent connection is up (the last call went through). */
   bool connected() const;
