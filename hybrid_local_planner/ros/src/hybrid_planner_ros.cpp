@@ -220,7 +220,9 @@ bool HybridPlannerROS::setPlan(const std::vector<geometry_msgs::PoseStamped>& pl
   // The core needs the plan in the costmap frame; each cycle re-expresses it.
   planner_->setPlan(inputs_->setPlan(plan, error));
   has_plan_ = !plan.empty();
-  if (!error.empty())
+  if (!has_plan_)
+    warnThrottled("received an empty plan: zero velocity until a plan with poses arrives");
+  else if (!error.empty())
     warnThrottled("the new plan cannot be used yet: " + error);
   return true;
 }
@@ -228,7 +230,7 @@ bool HybridPlannerROS::setPlan(const std::vector<geometry_msgs::PoseStamped>& pl
 std::string HybridPlannerROS::prepareCycle(CycleInputs& inputs)
 {
   if (!has_plan_)
-    return "no plan: setPlan() has not been given a non-empty plan";
+    return "no plan: the last plan given was empty (or none was given yet)";
   const std::string error = inputs_->read(inputs);
   if (!error.empty())
     return error;
