@@ -46,9 +46,10 @@ catkin_python_setup()
 # ---------------------------------------------------------------------------------------------
 # Interfaces
 # ---------------------------------------------------------------------------------------------
+add_message_files(FILES HybridMode.msg)
 add_service_files(FILES SacCommand.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
-generate_dynamic_reconfigure_options(cfg/DWAPlanner.cfg)
+generate_dynamic_reconfigure_options(cfg/DWAPlanner.cfg cfg/HybridPlanner.cfg)
 
 if(HLP_USE_COMPAT)
   set(HLP_EXPORTED_INCLUDE_DIRS hybrid_local_planner/ros/include hybrid_local_planner/compat/include)
@@ -113,15 +114,28 @@ add_library(hybrid_local_planner
   hybrid_local_planner/ros/src/dwa_parameters_ros.cpp
   hybrid_local_planner/ros/src/local_planner_inputs.cpp
   hybrid_local_planner/ros/src/odometry_subscriber.cpp
-  hybrid_local_planner/ros/src/ros_conversions.cpp)
-target_link_libraries(hybrid_local_planner hybrid_local_planner_core ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
-add_dependencies(hybrid_local_planner ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
+  hybrid_local_planner/ros/src/ros_conversions.cpp
+  hybrid_local_planner/ros/src/sac_service_client.cpp
+  hybrid_local_planner/ros/src/hybrid_parameters_ros.cpp
+  hybrid_local_planner/ros/src/hybrid_debug_publisher.cpp
+  hybrid_local_planner/ros/src/hybrid_planner_ros.cpp
+  hybrid_local_planner/ros/src/sac_planner_ros.cpp
+  hybrid_local_planner/ros/src/nav_core_classical_planner.cpp)
+target_link_libraries(hybrid_local_planner hybrid_local_planner_core hybrid_local_planner_ros ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
+if(HLP_USE_COMPAT)
+  target_compile_definitions(hybrid_local_planner PRIVATE HYBRID_LOCAL_PLANNER_COMPAT_NAV_CORE)
+endif()
+add_dependencies(hybrid_local_planner ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 # ProbePlanner: a diagnostic plugin whose command reports what it was given (plan size, cost
 # under the robot, footprint size, yaw); the harness rostests use it, and it helps check the
 # wiring of move_base or the harness on a robot.
 add_library(hybrid_local_planner_test_plugins test/ros/probe_planner.cpp)
 target_link_libraries(hybrid_local_planner_test_plugins ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
+
+# The hybrid cycle benchmark (run it through bench/bench_hybrid_cycle.py).
+add_executable(bench_hybrid_cycle bench/bench_hybrid_cycle.cpp)
+target_link_libraries(bench_hybrid_cycle hybrid_local_planner ${catkin_LIBRARIES})
 
 add_executable(local_planner_harness hybrid_local_planner/ros/src/local_planner_harness_node.cpp)
 target_link_libraries(local_planner_harness hybrid_local_planner_ros ${catkin_LIBRARIES})
@@ -130,7 +144,7 @@ install(TARGETS hybrid_local_planner hybrid_local_planner_ros hybrid_local_plann
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
+install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
 install(FILES hybrid_local_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES test/ros/test_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/ros)
 catkin_install_python(PROGRAMS scripts/check_dwa_reference scripts/nav_sim scripts/nav_sim_bridge
@@ -168,6 +182,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/harness_unknown_plugin.test)
   add_rostest(test/ros/nav_sim_bridge.test)
   add_rostest(test/ros/sac_service.test)
+  catkin_add_gtest(test_hybrid_parameters_ros test/ros/test_hybrid_parameters_ros.cpp)
+  target_link_libraries(test_hybrid_parameters_ros hybrid_local_planner ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  add_rostest_gtest(test_sac_service_client test/ros/sac_service_client.test test/ros/test_sac_service_client.cpp)
+  target_link_libraries(test_sac_service_client hybrid_local_planner ${catkin_LIBRARIES})
   if(HLP_USE_COMPAT)
     # These feed the local costmap raw-cost grids on a topic, which only the bundled
     # Costmap2DROS reads; the real one builds its grid from layer plugins.
@@ -175,5 +193,13 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/harness_bad_input.test)
     add_rostest(test/ros/dwa_drives_to_goal.test)
     add_rostest(test/ros/dwa_bad_input.test)
+    add_rostest(test/ros/hybrid_switching.test)
+    add_rostest(test/ros/hybrid_sac_killed.test)
+    add_rostest(test/ros/hybrid_slow_sac.test)
+    add_rostest(test/ros/hybrid_bad_input.test)
+    add_rostest(test/ros/sac_planner.test)
+    add_rostest(test/ros/hybrid_wraps_plugin.test)
+    add_rostest_gtest(test_hybrid_planner_ros test/ros/hybrid_planner_ros.test test/ros/test_hybrid_planner_ros.cpp)
+    target_link_libraries(test_hybrid_planner_ros hybrid_local_planner ${catkin_LIBRARIES})
   endif()
 endif()
