@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <utility>
+#include <ros/time.h>
 
 namespace hybrid_local_planner
 {
@@ -296,6 +297,15 @@ SacCommand::Request SacServiceClient::toServiceRequest(const hybrid::SacRequest&
   out.goal_y = request.goal_y;
   out.current_linear_velocity = request.velocity.vx;
   out.current_angular_velocity = request.velocity.vth;
+  // The service stacks a polar-v2 model's earlier costmaps by this time; simulated time included.
+  try
+  {
+    out.stamp = ros::Time::isValid() ? ros::Time::now().toSec() : 0.0;
+  }
+  catch (const ros::TimeNotInitializedException&)
+  {
+    out.stamp = 0.0;
+  }
   return out;
 }
 
