@@ -16,9 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-from nav_sim.costmap import CostmapParams
+from nav_sim.costmap import CostmapParams, global_costmap_params
 from nav_sim.grid import GridMap
 from nav_sim.lidar import LidarParams
+from nav_sim.move_base import MoveBaseParams
 from nav_sim.robot import RobotParams
 from nav_sim.simulation import Episode, SimConfig
 
@@ -151,6 +152,9 @@ def barn_episode(world: int, seed: int = 0, known_map: bool = False, replan_peri
         robot=RobotParams(),
         lidar=LidarParams(fov=math.radians(270.0), beams=720, range_min=0.1, range_max=10.0, noise_std=0.01),
         costmap=CostmapParams(),
+        # Without a map the global costmap keeps every return it was shown (no clearing).
+        global_costmap=global_costmap_params(clearing=False, footprint_clearing_enabled=False),
+        move_base=MoveBaseParams(executive="controller"),
         config=SimConfig(
             time_limit=TIME_LIMIT,
             goal_radius=SUCCESS_RADIUS,

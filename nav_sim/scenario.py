@@ -4,7 +4,9 @@ A scenario file (YAML or JSON) has: ``name``, ``description``, ``world`` (a worl
 description file, see :mod:`nav_sim.world_builder`, or a map_server YAML when
 ``world_format: map_server``), ``start`` and ``goal`` [x, y, yaw], ``swap_start_goal``
 (odd seeds swap them), ``noise`` {start_xy, start_yaw, lidar}, optional ``robot``,
-``lidar``, ``costmap`` and ``sim`` overrides (field names of the parameter classes), and
+``lidar``, ``local_costmap`` (``costmap`` is the same), ``global_costmap``, ``move_base`` and
+``sim`` overrides (field names of the parameter classes; the costmaps' defaults are a
+standard move_base setup, see :class:`nav_sim.costmap.CostmapParams`), and
 ``agents``: each with ``name``, ``radius``, then either ``waypoints`` + ``speed`` +
 ``start_time`` or ``place_on_plan`` (fraction of the global plan's length from the start),
 plus optional ``appear_time``, ``vanish_time``, ``loop`` and ``jitter`` {start_time
@@ -26,11 +28,12 @@ import numpy as np
 import yaml
 
 from nav_sim.agents import DiscAgent
-from nav_sim.costmap import CostmapParams
+from nav_sim.costmap import CostmapParams, global_costmap_params
 from nav_sim.global_planner import path_length
 from nav_sim.grid import GridMap
 from nav_sim.lidar import LidarParams
 from nav_sim.map_io import MapFormatError, load_map_yaml
+from nav_sim.move_base import MoveBaseParams
 from nav_sim.robot import RobotParams
 from nav_sim.simulation import Episode, ScenarioError, SimConfig, Simulation
 from nav_sim.world_builder import WorldFormatError, build_world
@@ -77,9 +80,9 @@ def _pose(doc: dict[str, Any], key: str, path: Path) -> tuple[float, float, floa
     return pose  # type: ignore[return-value]
 
 
-def _override(cls: type, values: Any, path: Path, key: str) -> Any:
+def _override(cls: type, values: Any, path: Path, key: str, base: Any = None) -> Any:
     if values is None:
-        return cls()
+        return base if base is not None else cls()
     if not isinstance(values, dict):
         raise ScenarioFormatError(f"{path}: field '{key}' must be a mapping")
     names = {f.name for f in dataclasses.fields(cls)}
@@ -90,7 +93,7 @@ def _override(cls: type, values: Any, path: Path, key: str) -> Any:
     if "footprint" in kwargs:
         kwargs["footprint"] = np.asarray(kwargs["footprint"], dtype=np.float64)
     try:
-        return cls(**kwargs)
+        return dataclasses.replace(base, **kwargs) if base is not None else cls(**kwargs)
     except (TypeError, ValueError) as exc:
         raise ScenarioFormatError(f"{path}: field '{key}': {exc}") from None
 
@@ -125,7 +128,9 @@ class Scenario:
         agents: agent specifications as in the file.
         robot: robot parameters.
         lidar: LiDAR parameters (noise_std replaced by noise.lidar).
-        costmap: local costmap parameters.
+        costmap: local costmap layers and parameters.
+        global_costmap: global costmap layers and parameters.
+        move_base: the executive and its options.
         sim: loop configuration.
     """
 
@@ -141,6 +146,8 @@ class Scenario:
     robot: RobotParams
     lidar: LidarParams
     costmap: CostmapParams
+    global_costmap: CostmapParams
+    move_base: MoveBaseParams
     sim: SimConfig
 
     def episode(self, seed: int) -> Episode:
@@ -165,6 +172,8 @@ class Scenario:
             robot=self.robot,
             lidar=lidar,
             costmap=self.costmap,
+            global_costmap=self.global_costmap,
+            move_base=self.move_base,
             config=self.sim,
             meta={"swapped": swapped, "description": self.description},
         )
@@ -253,11 +262,19 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         agents=agents,
         robot=_override(RobotParams, doc.get("robot"), path, "robot"),
         lidar=_override(LidarParams, doc.get("lidar"), path, "lidar"),
-        costmap=_override(CostmapParams, doc.get("costmap"), path, "costmap"),
+        costmap=_override(CostmapParams, _local_costmap_doc(doc, path), path, "local_costmap"),
+        global_costmap=_override(CostmapParams, doc.get("global_costmap"), path, "global_costmap", global_costmap_params()),
+        move_base=_override(MoveBaseParams, doc.get("move_base"), path, "move_base"),
         sim=_override(SimConfig, doc.get("sim"), path, "sim"),
     )
     validate_scenario(scenario)
     return scenario
+
+
+def _local_costmap_doc(doc: dict[str, Any], path: Path) -> Any:
+    if "costmap" in doc and "local_costmap" in doc:
+        raise ScenarioFormatError(f"{path}: give the local costmap as 'local_costmap' or 'costmap', not both")
+    return doc.get("local_costmap", doc.get("costmap"))
 
 
 def validate_scenario(scenario: Scenario) -> None:

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from nav_sim.costmap import CostmapParams, LocalCostmap, global_costmap, pad_footprint
+from nav_sim.costmap import Costmap, CostmapParams, LocalCostmap, global_costmap, global_costmap_params, pad_footprint
 from nav_sim.grid import GridMap
 from nav_sim.inflation import InflationParams
 from nav_sim.raytrace import line_cells, line_flat_indices
@@ -93,14 +93,14 @@ def test_static_layer_and_unknown_cells():
     occ = np.zeros((200, 200), np.int8)
     occ[80, 60] = 100  # world cell centre (3.025, 4.025)
     occ[100, 150:160] = -1  # unknown strip
-    cm = costmap(static=GridMap(occ, 0.05))
+    cm = costmap(static=GridMap(occ, 0.05), use_static_layer=True)
     costs = cm.update(POSE, POSE[:2], np.zeros((0, 2)))
     assert costs[40, 20] == 254
     assert costs[40, 24] == 253
     # Unknown static cells become free: the obstacle layer (free by default) wins, as with
     # updateWithMax over NO_INFORMATION.
     assert costs[60, 110] == 0
-    tracking = costmap(static=GridMap(occ, 0.05), track_unknown_space=True)
+    tracking = costmap(static=GridMap(occ, 0.05), use_static_layer=True, track_unknown_space=True)
     assert tracking.update(POSE, POSE[:2], np.zeros((0, 2)))[60, 110] == 255
 
 
@@ -171,3 +171,60 @@ def test_global_costmap_inflates_the_known_map():
     costs = global_costmap(GridMap.from_occupied(occ, 0.05), InflationParams(0.225, 0.55, 10.0))
     assert costs[10, 10] == 254
     assert costs[10, 15] == 196
+
+
+def test_the_default_local_costmap_knows_only_what_the_laser_saw():
+    occ = np.zeros((200, 200), bool)
+    occ[80, 60] = True  # a wall cell of the map at (3.025, 4.025), window cell (20, 40)
+    world = GridMap.from_occupied(occ, 0.05)
+    laser_only = costmap(static=world)
+    assert not laser_only.params.use_static_layer and laser_only.params.rolling_window
+    assert laser_only.update(POSE, POSE[:2], np.zeros((0, 2)))[40, 20] == 0
+    assert laser_only.update(POSE, POSE[:2], np.array([[3.025, 4.025]]))[40, 20] == 254
+    with_map = costmap(static=world, use_static_layer=True)
+    assert with_map.update(POSE, POSE[:2], np.zeros((0, 2)))[40, 20] == 254
+
+
+def test_marking_and_clearing_switches():
+    no_marking = costmap(marking=False)
+    assert not no_marking.update(POSE, POSE[:2], np.array([[6.025, 5.025]])).any()
+    keeps = costmap(clearing=False)
+    keeps.update(POSE, POSE[:2], np.array([[6.025, 5.025]]))
+    # A later return behind the mark would clear it by ray tracing; without clearing it stays.
+    assert keeps.update(POSE, POSE[:2], np.array([[7.025, 5.025]]))[60, 80] == 254
+    clears = costmap()
+    clears.update(POSE, POSE[:2], np.array([[6.025, 5.025]]))
+    assert clears.update(POSE, POSE[:2], np.array([[7.025, 5.025]]))[60, 80] < 253
+    off = costmap(use_obstacle_layer=False)
+    assert not off.update(POSE, POSE[:2], np.array([[6.025, 5.025]])).any()
+    with pytest.raises(ValueError, match="use_static_layer"):
+        CostmapParams(use_static_layer="yes")
+
+
+def test_the_global_costmap_covers_the_map_with_static_and_obstacle_layers():
+    occ = np.zeros((100, 160), bool)
+    occ[50, 20] = True
+    world = GridMap.from_occupied(occ, 0.05, origin_x=-1.0, origin_y=-2.0)
+    params = global_costmap_params()
+    assert params.use_static_layer and params.use_obstacle_layer and not params.rolling_window
+    cm = Costmap(params, JACKAL_FOOTPRINT, world)
+    g = cm.geometry
+    assert (g.size_x, g.size_y, g.origin_x, g.origin_y) == (160, 100, -1.0, -2.0)
+    costs = cm.update((3.0, 0.5, 0.0), (3.0, 0.5), np.array([[5.0, 0.5]]))  # a box the map does not know
+    assert costs[50, 20] == 254 and costs[50, 120] == 254
+    assert cm.update((3.0, 0.5, 0.0), (3.0, 0.5), np.zeros((0, 2)))[50, 120] == 254  # kept until cleared
+    with pytest.raises(ValueError, match="rolling_window"):
+        Costmap(params, JACKAL_FOOTPRINT, None)
+    blind = Costmap(global_costmap_params(use_static_layer=False), JACKAL_FOOTPRINT, world, extent=world)
+    assert blind.update((3.0, 0.5, 0.0), (3.0, 0.5), np.zeros((0, 2)))[50, 20] == 0
+
+
+def test_reset_outside_forgets_obstacles_outside_the_square():
+    cm = costmap()
+    near, far = np.array([[5.525, 5.025]]), np.array([[7.025, 5.025]])  # 0.5 m and 2 m east of the robot
+    cm.update(POSE, POSE[:2], np.vstack([near, far]))
+    assert cm.costs[60, 70] == 254 and cm.costs[60, 100] == 254
+    cm.reset_outside(POSE[0], POSE[1], 3.0)
+    costs = cm.combine()
+    assert costs[60, 70] == 254 and costs[60, 100] == 0
+    assert cm.obstacles[60, 100] == 255  # unknown to the obstacle layer until seen again

@@ -152,7 +152,7 @@ def test_unknown_map_plans_straight_then_learns_obstacles():
     assert not sim.local_costmap.update((*barn.START[:2], 1.57), barn.START[:2], np.zeros((0, 2))).any()
     ep.config.time_limit = 6.0
     sim.run(PurePursuitPlanner(max_v=1.0))
-    seen = sim.known_occupied
+    seen = sim.global_costmap.obstacles == 254
     # Returns land on obstacle faces (plus noise): every learned cell touches a true obstacle.
     from scipy import ndimage
 
@@ -162,4 +162,4 @@ def test_unknown_map_plans_straight_then_learns_obstacles():
     assert np.abs(sim.plan[:, 0] - barn.START[0]).max() > 0.5
     assert sim.plan[0, 1] > barn.START[1] + 1.0
     known = Simulation(barn.barn_episode(0, known_map=True))
-    assert known.known_occupied.sum() == ep.world.occupied.sum()
+    assert (known.global_costmap.combine() == 254).sum() == ep.world.occupied.sum()
