@@ -12,6 +12,7 @@ Definitions (all from the recorded trace):
 * jerk: mean |d^2 v / dt^2| of the measured linear velocity over planner cycles (m/s^3).
 * mode fractions: share of planner cycles in which each mode drove.
 * compute_ms_mean / compute_ms_max: planner wall time per cycle.
+* plans, recoveries: global plans made and recovery behaviours run by the executive.
 """
 
 from __future__ import annotations
@@ -23,6 +24,9 @@ from typing import Any
 import numpy as np
 
 from nav_sim.simulation import RunResult
+
+#: Executive events that are recovery behaviours.
+RECOVERY_EVENTS = ("conservative_reset", "rotate_recovery", "aggressive_reset")
 
 #: The paper's table rows, in order: (label, metric key, format).
 PAPER_ROWS = (("Time", "time", "{:.2f}"), ("Distance", "distance", "{:.2f}"), ("Speed", "speed", "{:.2f}"))
@@ -73,6 +77,7 @@ def run_metrics(result: RunResult) -> dict[str, Any]:
         "success": result.outcome == "success",
         "collision": result.outcome == "collision",
         "timeout": result.outcome == "timeout",
+        "aborted": result.outcome == "aborted",
         "failure": result.outcome == "failure",
         "message": result.message,
         "time": result.time,
@@ -92,6 +97,9 @@ def run_metrics(result: RunResult) -> dict[str, Any]:
     else:
         m.update({"accel_v": math.nan, "accel_w": math.nan, "jerk": math.nan})
         m.update({"compute_ms_mean": math.nan, "compute_ms_max": math.nan, "modes": {}})
+    events = trace.events if trace is not None else []
+    m["plans"] = sum(1 for _t, what in events if what == "plan")
+    m["recoveries"] = sum(1 for _t, what in events if what in RECOVERY_EVENTS)
     if result.collision:
         m["collision_t"] = result.collision["t"]
         m["collision_x"] = result.collision["contact_x"]
@@ -132,8 +140,8 @@ def aggregate(rows: list[dict[str, Any]]) -> dict[str, dict[str, dict[str, Any]]
         for key in AGGREGATED:
             mean, std = mean_std([r.get(key, math.nan) for r in ran])
             entry[key] = {"mean": mean, "std": std}
-        for key in ("success", "collision", "timeout"):
-            entry[f"{key}_pct"] = 100.0 * sum(bool(r[key]) for r in group) / len(group)
+        for key in ("success", "collision", "timeout", "aborted"):
+            entry[f"{key}_pct"] = 100.0 * sum(bool(r.get(key, False)) for r in group) / len(group)
         mode_totals: Counter[str] = Counter()
         for r in ran:
             for mode, frac in r.get("modes", {}).items():

@@ -16,6 +16,7 @@ TABLE_ROWS = (
     ("Collision (%)", "collision_pct", "pct"),
     ("Success (%)", "success_pct", "pct"),
     ("Timeout (%)", "timeout_pct", "pct"),
+    ("Aborted (%)", "aborted_pct", "pct"),
     ("Failures", "failures", "count"),
     ("Runs", "runs", "count"),
     ("Min clearance (m)", "min_clearance", "stat"),
@@ -27,7 +28,7 @@ TABLE_ROWS = (
 
 RUN_COLUMNS = (
     "scenario", "planner", "seed", "outcome", "time", "distance", "speed", "min_clearance",
-    "accel_v", "accel_w", "jerk", "compute_ms_mean", "compute_ms_max", "modes", "swapped",
+    "accel_v", "accel_w", "jerk", "compute_ms_mean", "compute_ms_max", "modes", "plans", "recoveries", "swapped",
     "collision_t", "collision_x", "collision_y", "collision_with", "world", "optimal_time", "score", "message",
 )
 

@@ -1,9 +1,13 @@
 """The simulation loop: fixed-step physics, LiDAR and planner at their own rates.
 
 Time is ``step * dt`` with an integer step counter, so runs are exactly repeatable for a
-given episode (its seed fixes every random draw). In each step: the LiDAR scans when due,
-the local costmap is updated and the planner called when due, then the robot moves one
-physics step, agents move, and collision, goal and time limit are checked.
+given episode (its seed fixes every random draw). The goal is received at t = 0, where the
+scenario clock starts. In each step: the LiDAR scans when due; at the control rate the local
+and global costmaps are updated from the latest scan and the executive (move_base's state
+machine, :mod:`nav_sim.move_base`) runs one cycle: it hands a new plan to the planner, calls
+it, replans or recovers as move_base would; a running rotate recovery commands at its own
+rate; then the robot moves one physics step, agents move, and collision, goal and time
+limit are checked.
 """
 
 from __future__ import annotations
@@ -17,16 +21,12 @@ import numpy as np
 
 from nav_sim.agents import DiscAgent, agent_discs
 from nav_sim.collision import CollisionChecker
-from nav_sim.costmap import CostmapParams, CostmapSnapshot, LocalCostmap, global_costmap
+from nav_sim.costmap import Costmap, CostmapParams, CostmapSnapshot, global_costmap_params
 from nav_sim.global_planner import DijkstraParams, PlanningError, plan_path
 from nav_sim.grid import GridMap
-from nav_sim.inflation import (
-    INSCRIBED_INFLATED_OBSTACLE,
-    NO_INFORMATION,
-    InflationParams,
-    footprint_radii,
-)
+from nav_sim.inflation import INSCRIBED_INFLATED_OBSTACLE, NO_INFORMATION, footprint_radii
 from nav_sim.lidar import Lidar, LidarParams, front_distance
+from nav_sim.move_base import MoveBaseParams, footprint_blocked, make_executive
 from nav_sim.planners.protocol import LocalPlanner, PlannerInput
 from nav_sim.robot import RobotParams, RobotState, step_robot, transform_footprint
 
@@ -41,18 +41,16 @@ class SimConfig:
 
     Attributes:
         physics_rate: physics steps per second (>= 50).
-        planner_rate: local planner cycles per second (the paper: 5 Hz).
+        planner_rate: control cycles per second, move_base's controller_frequency (the paper: 5 Hz).
         time_limit: a run that has not reached the goal by then (s) is a timeout.
         goal_radius: success when the robot origin is this close (m) to the goal.
         replan_period: replan the global path every so many seconds; None never replans
-            (the paper's setting).
+            this way (move_base's own replanning is ``MoveBaseParams.planner_frequency``).
         clearance_cap: clearances above this (m) are reported as this value.
-        global_inflation_radius: inflation radius (m) of the global costmap.
-        known_map: the robot knows the static map (static layers in both costmaps). When
-            false (the BARN Challenge's setting) both costmaps start empty and learn obstacles
-            from the LiDAR only; the global costmap keeps every return nearer than the
-            obstacle range, and at each ``replan_period`` the path is replanned on what was
-            seen if the rest of the current path crosses a newly seen obstacle.
+        known_map: the robot knows the static map (the costmaps' static layers, where their
+            parameters ask for one, hold it). When false (the BARN Challenge's setting) no
+            costmap has a static layer, and at each ``replan_period`` the path is replanned
+            on what was seen if the rest of the current path crosses a newly seen obstacle.
     """
 
     physics_rate: float = 50.0
@@ -61,7 +59,6 @@ class SimConfig:
     goal_radius: float = 0.3
     replan_period: float | None = None
     clearance_cap: float = 2.0
-    global_inflation_radius: float = 0.55
     known_map: bool = True
 
     def __post_init__(self) -> None:
@@ -99,7 +96,9 @@ class Episode:
         seed: seed of the run's random draws (sensor noise).
         robot: robot parameters.
         lidar: LiDAR parameters.
-        costmap: local costmap parameters.
+        costmap: local costmap layers and parameters (move_base's local_costmap).
+        global_costmap: global costmap layers and parameters (move_base's global_costmap).
+        move_base: the executive and its options.
         config: loop rates and limits.
         meta: scenario details kept with the results (seed index, swapped start/goal, ...).
     """
@@ -113,6 +112,8 @@ class Episode:
     robot: RobotParams = field(default_factory=RobotParams)
     lidar: LidarParams = field(default_factory=LidarParams)
     costmap: CostmapParams = field(default_factory=CostmapParams)
+    global_costmap: CostmapParams = field(default_factory=global_costmap_params)
+    move_base: MoveBaseParams = field(default_factory=MoveBaseParams)
     config: SimConfig = field(default_factory=SimConfig)
     meta: dict[str, Any] = field(default_factory=dict)
 
@@ -130,6 +131,7 @@ class RunTrace:
         front: (S, 2) per scan [t, nearest valid return within +-45 degrees, nan if none].
         agents: (A, 4) per scan and present agent [t, agent index, x, y].
         plan: the global plan used (the first one).
+        events: (t, what) of the executive: plans, controller failures, recoveries, abort.
     """
 
     states: np.ndarray
@@ -140,6 +142,7 @@ class RunTrace:
     front: np.ndarray
     agents: np.ndarray
     plan: np.ndarray
+    events: list[tuple[float, str]] = field(default_factory=list)
 
 
 @dataclass
@@ -150,7 +153,7 @@ class RunResult:
         scenario: scenario name.
         planner: planner name.
         seed: the run's seed.
-        outcome: "success", "collision", "timeout" or "failure".
+        outcome: "success", "collision", "timeout", "aborted" (move_base gave up) or "failure".
         time: simulated time at the end (s).
         message: why a failure happened ("" otherwise).
         collision: where and when a collision happened: t, x, y (robot), contact x, y, kind.
@@ -196,22 +199,24 @@ class Simulation:
         self.world = episode.world
         self.robot = episode.robot
         self.rng = np.random.default_rng(episode.seed)
-        known = cfg.known_map
-        self.local_costmap = LocalCostmap(episode.costmap, episode.robot.footprint, episode.world if known else None)
+        known = episode.world if cfg.known_map else None
+        self.local_costmap = Costmap(episode.costmap, episode.robot.footprint, known, extent=episode.world)
+        self.global_costmap = Costmap(episode.global_costmap, episode.robot.footprint, known, extent=episode.world)
         self.footprint = self.local_costmap.footprint
         _, circumscribed = footprint_radii(episode.robot.footprint)
         self.checker = CollisionChecker(episode.world, circumscribed)
         self.lidar = Lidar(episode.lidar, episode.world)
-        inflation = InflationParams(
-            self.local_costmap.inscribed_radius, cfg.global_inflation_radius, episode.costmap.cost_scaling_factor
-        )
-        self.global_inflation = inflation
-        # Obstacle cells of the map the robot knows: the true map, or what the LiDAR has shown.
-        self.known_occupied = episode.world.occupied if known else np.zeros_like(episode.world.occupied)
-        self.global_costs = self._global_costs()
+        self.global_costs = self.global_costmap.combine()
+        self._global_stale = False
         self._check_pose("start", episode.start)
         self._check_pose("goal", episode.goal)
         self.plan = self.make_plan(episode.start)
+        self.executive = make_executive(episode.move_base, self)
+        self._planner: LocalPlanner | None = None
+        self._planner_name = ""
+        self._first_plan: np.ndarray | None = None
+        self._snapshot: CostmapSnapshot | None = None
+        self._rotate_every = max(1, round(cfg.physics_rate / episode.move_base.rotate_frequency))
         self.state = RobotState(*episode.start)
         self.step_index = 0
         self.command = (0.0, 0.0)
@@ -249,15 +254,17 @@ class Simulation:
             )
 
     def _global_costs(self) -> np.ndarray:
-        w = self.world
-        known = GridMap.from_occupied(self.known_occupied, w.resolution, w.origin_x, w.origin_y)
-        return global_costmap(known, self.global_inflation)
+        """The global costmap's master grid, combined again only when its layers changed."""
+        if self._global_stale:
+            self.global_costs = self.global_costmap.combine()
+            self._global_stale = False
+        return self.global_costs
 
     def make_plan(self, start: tuple[float, float, float]) -> np.ndarray:
         """Global plan from ``start`` to the goal on the global costmap."""
-        w = self.world
+        g = self.global_costmap.geometry
         try:
-            return plan_path(self.global_costs, w.resolution, w.origin_x, w.origin_y, start[:2], self.episode.goal, DijkstraParams())
+            return plan_path(self._global_costs(), g.resolution, g.origin_x, g.origin_y, start[:2], self.episode.goal, DijkstraParams())
         except PlanningError as exc:
             raise ScenarioError(f"scenario {self.episode.name}: {exc}") from None
 
@@ -295,8 +302,6 @@ class Simulation:
         centres, radii = self.agent_discs()
         self.scan = self.lidar.measure(s.x, s.y, s.yaw, centres, radii, self.rng)
         self.scan_pose = (s.x, s.y, s.yaw)
-        if not self.episode.config.known_map:
-            self._learn_obstacles()
         if self.record:
             t = self.time
             self._front.append((t, front_distance(self.scan, self.lidar.angles)))
@@ -304,16 +309,6 @@ class Simulation:
             for i, c in zip(present, centres, strict=True):
                 self._agents.append((t, float(i), float(c[0]), float(c[1])))
         return self.scan
-
-    def _learn_obstacles(self) -> None:
-        """Mark the latest returns nearer than the obstacle range in the known map."""
-        pts = self.scan_points()
-        if len(pts) == 0:
-            return
-        ox, oy = self.sensor_origin(self.scan_pose)
-        near = np.hypot(pts[:, 0] - ox, pts[:, 1] - oy) < self.episode.costmap.obstacle_range
-        mx, my, inside = self.world.world_to_map(pts[near, 0], pts[near, 1])
-        self.known_occupied[my[inside], mx[inside]] = True
 
     def scan_points(self) -> np.ndarray:
         """Valid returns of the latest scan as (P, 2) points in the odom frame."""
@@ -332,6 +327,14 @@ class Simulation:
         self.local_costmap.update((s.x, s.y, s.yaw), self.sensor_origin(self.scan_pose), self.scan_points())
         g = self.local_costmap.geometry
         return CostmapSnapshot(self.local_costmap.costs.copy(), g.resolution, g.origin_x, g.origin_y)
+
+    def update_global_costmap(self) -> None:
+        """Update the global costmap's layers from the latest scan (combined when a plan needs it)."""
+        if not self.global_costmap.params.use_obstacle_layer:
+            return
+        s = self.state
+        self.global_costmap.update_layers((s.x, s.y, s.yaw), self.sensor_origin(self.scan_pose), self.scan_points())
+        self._global_stale = True
 
     def planner_input(self, costmap: CostmapSnapshot) -> PlannerInput:
         """Input of the next planner cycle."""
@@ -393,27 +396,89 @@ class Simulation:
 
     # -- batch loop ----------------------------------------------------------------------
     def run(self, planner: LocalPlanner, planner_name: str | None = None) -> RunResult:
-        """Drive the episode with ``planner`` until success, collision, timeout or failure."""
+        """Drive the episode with ``planner`` until success, collision, timeout, abort or failure."""
         name = planner_name or getattr(planner, "name", type(planner).__name__)
+        self._planner, self._planner_name = planner, name
         planner.reset(self.plan, self.footprint)
+        executive = self.executive
         while not self.done:
             k = self.step_index
             if k % self.lidar_every == 0:
                 self.take_scan()
             if k % self.planner_every == 0:
+                self._snapshot = self.update_costmap()
+                self.update_global_costmap()
                 if self.replan_every and k > 0 and k % self.replan_every == 0:
                     self._replan(planner)
-                if not self._planner_cycle(planner, name):
+                if k == 0:
+                    executive.goal_received()
+                executive.cycle()
+                if executive.aborted and not self.done:
+                    self.outcome = "aborted"
+                    self.message = executive.aborted
+                if self.done:
                     break
+            if executive.behaviour is not None and k % self._rotate_every == 0:
+                executive.behaviour_step()
             self.step_physics()
         return self.result(name)
 
+    # -- what the executive drives (nav_sim.move_base.NavigationHost) ---------------------
+    def robot_pose(self) -> tuple[float, float, float]:
+        """Current pose (x, y, yaw)."""
+        s = self.state
+        return s.x, s.y, s.yaw
+
+    def make_global_plan(self) -> np.ndarray | None:
+        """A plan from the current pose on the current global costmap (the robot's cell counted free, as navfn does), or None."""
+        s = self.state
+        costs = self._global_costs().copy()
+        g = self.global_costmap.geometry
+        cell = g.world_to_map(s.x, s.y)
+        if cell is not None:
+            costs[cell[1], cell[0]] = 0
+        try:
+            return plan_path(costs, g.resolution, g.origin_x, g.origin_y, (s.x, s.y), self.episode.goal, DijkstraParams())
+        except PlanningError:
+            return None
+
+    def hand_plan(self, plan: np.ndarray) -> None:
+        """Give the planner a new global plan (setPlan)."""
+        if self._first_plan is None:
+            self._first_plan = plan
+        self.plan = plan
+        if self._planner is not None:
+            self._planner.set_plan(plan)
+
+    def control(self) -> tuple[float, float, bool]:
+        """One planner call on this cycle's costmap: (v, w, valid); a raising or non-finite planner ends the run."""
+        if self._planner is None:
+            return 0.0, 0.0, False
+        return self._planner_cycle(self._planner, self._planner_name, self._snapshot)
+
+    def publish(self, v: float, w: float) -> None:
+        """Publish a velocity command."""
+        self.set_command(v, w)
+
+    def reset_costmaps(self, reset_distance: float) -> None:
+        """Forget both obstacle layers outside a square of side ``reset_distance`` around the robot."""
+        s = self.state
+        for costmap in (self.local_costmap, self.global_costmap):
+            if costmap.params.use_obstacle_layer:
+                costmap.reset_outside(s.x, s.y, reset_distance)
+        self.local_costmap.combine()
+        self._global_stale = True
+
+    def footprint_blocked(self, x: float, y: float, yaw: float) -> bool:
+        """The footprint at this pose touches a lethal or unknown cell of the local costmap."""
+        g = self.local_costmap.geometry
+        polygon = transform_footprint(self.footprint, x, y, yaw)
+        return footprint_blocked(self.local_costmap.costs, g.resolution, (g.origin_x, g.origin_y), polygon)
+
     def _replan(self, planner: LocalPlanner) -> None:
         s = self.state
-        if not self.episode.config.known_map:
-            self.global_costs = self._global_costs()
-            if not self._plan_blocked():
-                return
+        if not self.episode.config.known_map and not self._plan_blocked():
+            return
         try:
             self.plan = self.make_plan((s.x, s.y, s.yaw))
         except ScenarioError:
@@ -426,35 +491,34 @@ class Simulation:
         plan = self.plan
         k = int(np.argmin(np.hypot(plan[:, 0] - s.x, plan[:, 1] - s.y)))
         mx, my, inside = self.world.world_to_map(plan[k:, 0], plan[k:, 1])
-        costs = self.global_costs[my[inside], mx[inside]]
+        costs = self._global_costs()[my[inside], mx[inside]]
         return bool(np.any((costs >= INSCRIBED_INFLATED_OBSTACLE) & (costs != NO_INFORMATION)))
 
-    def _planner_cycle(self, planner: LocalPlanner, name: str) -> bool:
-        costmap = self.update_costmap()
+    def _planner_cycle(self, planner: LocalPlanner, name: str, costmap: CostmapSnapshot) -> tuple[float, float, bool]:
         inp = self.planner_input(costmap)
         start = time.perf_counter()
         try:
             out = planner.compute(inp)
         except Exception as exc:  # noqa: BLE001 - any planner error ends this run, not the batch
             self.fail(f"planner '{name}' raised {type(exc).__name__}: {exc}")
-            return False
+            return 0.0, 0.0, False
         elapsed = (time.perf_counter() - start) * 1e3
         try:
             v, w = float(out.v), float(out.w)
         except (TypeError, ValueError, AttributeError):
             self.fail(f"planner '{name}' returned {out!r}, not a PlannerOutput with numeric v and w")
-            return False
+            return 0.0, 0.0, False
         if not (math.isfinite(v) and math.isfinite(w)):
             self.fail(f"planner '{name}' returned a non-finite command (v={v}, w={w}) at t={self.time:.2f} s")
-            return False
-        self.set_command(v, w)
-        s = self.state
-        self._cycles.append((self.time, s.x, s.y, s.yaw, s.v, s.w, v, w))
+            return 0.0, 0.0, False
         info = dict(out.info) if isinstance(out.info, dict) else {}
+        valid = bool(info.get("valid", True))
+        s = self.state
+        self._cycles.append((self.time, s.x, s.y, s.yaw, s.v, s.w, v if valid else 0.0, w if valid else 0.0))
         self._modes.append(str(info.get("mode", name)))
         self._compute.append(elapsed)
         self._infos.append(info)
-        return True
+        return v, w, valid
 
     def trace(self) -> RunTrace:
         """The data recorded so far."""
@@ -466,7 +530,8 @@ class Simulation:
             infos=list(self._infos),
             front=np.array(self._front, dtype=np.float64).reshape(-1, 2),
             agents=np.array(self._agents, dtype=np.float64).reshape(-1, 4),
-            plan=self.plan,
+            plan=self._first_plan if self._first_plan is not None else self.plan,
+            events=list(self.executive.events),
         )
 
     def result(self, planner_name: str) -> RunResult:

@@ -73,9 +73,10 @@ def test_agent_collision_is_recorded():
     r = run_straight(grid, [walker])
     assert r.outcome == "collision"
     assert r.collision["kind"] == "agent" and r.collision["agent"] == "walker"
-    # The robot reaches 0.5 m/s after 0.2 s (2.5 m/s^2), losing 0.05 m: its front is at
-    # 1.204 + 0.5 t and meets the disc edge at 5.7 - t when t = 2.997 s.
-    assert r.collision["t"] == pytest.approx(2.997, abs=0.021)
+    # The first command comes at 0.2 s (the goal's cycle plans); the robot reaches 0.5 m/s
+    # 0.2 s later (2.5 m/s^2), losing 0.05 m: its front is at 1.204 + 0.5 (t - 0.2) and meets
+    # the disc edge at 5.7 - t when t = 3.064 s.
+    assert r.collision["t"] == pytest.approx(3.064, abs=0.021)
 
 
 def test_agent_invisible_before_it_appears():

@@ -59,8 +59,9 @@ def test_adapter_passes_costmap_plan_footprint_and_maps_the_command(fake_dwa_cor
     (planner,) = FakeDWAPlanner.instances
     assert planner.params == {**JACKAL_DIFF_DRIVE_PARAMS, "max_vel_x": 0.5} and planner.sim_period == 0.2
     kinds = [c[0] for c in planner.calls]
-    assert kinds[:3] == ["footprint", "plan", "costmap"]
-    assert planner.calls[2][1] == (120, 120) and planner.calls[2][2] == 0.05
+    # reset, then move_base's setPlan with the plan made at the goal, then the first cycle at 0.2 s
+    assert kinds[:4] == ["footprint", "plan", "plan", "costmap"]
+    assert planner.calls[3][1] == (120, 120) and planner.calls[3][2] == 0.05
     cmds = result.trace.cycles[:, 6:8]
     assert cmds[0].tolist() == [0.0, 0.0]  # invalid first cycle: stop
     assert cmds[1].tolist() == [0.3, 0.1]  # (vx, vth) of the result

@@ -138,12 +138,12 @@ def test_plan_is_made_once_unless_replanning_is_asked_for():
     episode.config.time_limit = 3.0
     once = CountingPlanner()
     Simulation(episode).run(once)
-    assert once.resets == 1 and once.plans == []
+    assert once.resets == 1 and len(once.plans) == 1  # move_base's plan for the goal, handed over at 0.2 s
     import dataclasses
 
     episode.config = dataclasses.replace(episode.config, replan_period=1.0)
     again = CountingPlanner()
     sim = Simulation(episode)
     sim.run(again)
-    assert len(again.plans) == 2  # at t = 1 s and 2 s
-    assert again.plans[-1][0, 0] == pytest.approx(sim.trace().cycles[10, 1], abs=1e-9)  # starts where the robot was
+    assert len(again.plans) == 3  # the goal's plan, then at t = 1 s and 2 s
+    assert again.plans[-1][0, 0] == pytest.approx(sim.trace().cycles[9, 1], abs=1e-9)  # where the robot was at 2 s

@@ -85,7 +85,8 @@ def test_planner_commands_are_applied_at_the_planner_rate():
 
     ep = Episode("open", grid, [], (2.0, 5.0, 0.0), (9.0, 5.0, 0.0), config=SimConfig(time_limit=2.0))
     Simulation(ep).run(CallablePlanner(planner))
-    assert calls == pytest.approx([0.2 * k for k in range(10)])
+    # move_base: the goal's cycle (t = 0) plans, the controller runs from the next one on.
+    assert calls == pytest.approx([0.2 * k for k in range(1, 10)])
 
 
 def test_footprint_checks():
