@@ -4,20 +4,31 @@ Publishes ``/clock`` (rosgraph_msgs/Clock) every physics step, ``/odom``
 (nav_msgs/Odometry) and tf odom->base_link every physics step, ``/scan``
 (sensor_msgs/LaserScan, REP 117 ranges) at the LiDAR rate, a static map->odom transform
 (identity: odometry is exact), ``/map`` (nav_msgs/OccupancyGrid, latched), ``~plan``
-(nav_msgs/Path, latched, the simulator's global plan) and ``~outcome`` (std_msgs/String,
-latched) once the run ends. Subscribes ``/cmd_vel`` (geometry_msgs/Twist). With
+(nav_msgs/Path, latched, the simulator's global plan), ``~outcome`` (std_msgs/String,
+latched) once the run ends, and ``~result`` (std_msgs/String, latched, JSON: outcome, time
+and distance as in-process metrics define them). Subscribes ``/cmd_vel`` (geometry_msgs/Twist). With
 ``~publish_costmap`` it also publishes ``~local_costmap`` (nav_msgs/OccupancyGrid) whose
 int8 data carry the raw costmap_2d values 0..255 reinterpreted as int8 (254 -> -2).
+
+The scenario clock (agents, appearing obstacles, time limit) starts when the robot receives
+its goal, as in-process: until then the bridge holds the world at t = 0 (ROS time runs on,
+/odom, tf and a noise-free scan of the t = 0 world are published, /cmd_vel is ignored) and
+starts it on the first message on ``~goal_topic`` (move_base's action goal) or on ``~start``
+(std_msgs/Empty, for a loop without move_base). ROS time is then ``~start_offset`` (latched
+std_msgs/Float64) plus the scenario time; ``~outcome`` reports scenario times, and ``~plan``
+is published when the clock starts.
 
 Private parameters: ``scenario`` (C1..C4, a scenario file, or ``barn:<i>``), ``seed``,
 ``real_time_factor`` (simulated seconds per wall second; 0 runs as fast as possible),
 ``publish_costmap``, ``map_frame``, ``odom_frame``, ``base_frame``, ``laser_frame``,
 ``freeze_on_outcome`` (stop the robot when it collides or reaches the goal, default true),
-``time_limit`` (s, default 3600).
+``time_limit`` (s, default 3600), ``start_trigger`` ("goal", the default: hold until the goal
+or ``~start``; "node": start with the node), ``goal_topic`` (default ``/move_base/goal``).
 """
 
 from __future__ import annotations
 
+import json
 import math
 import threading
 import time
@@ -27,6 +38,9 @@ import numpy as np
 
 from nav_sim.batch import BatchRunner, Job
 from nav_sim.simulation import Simulation
+
+#: When the scenario clock starts: at the robot's goal (or ~start), or with the node.
+START_TRIGGERS = ("goal", "node")
 
 
 def yaw_to_quaternion(yaw: float) -> tuple[float, float, float, float]:
@@ -67,6 +81,12 @@ class SimBridge:
         self.real_time_factor = float(params.get("real_time_factor", 1.0))
         self.publish_costmap = bool(params.get("publish_costmap", False))
         self.freeze_on_outcome = bool(params.get("freeze_on_outcome", True))
+        self.start_trigger = str(params.get("start_trigger", "goal"))
+        if self.start_trigger not in START_TRIGGERS:
+            raise ValueError(f"start_trigger must be one of {START_TRIGGERS}, got {self.start_trigger!r}")
+        self.goal_topic = str(params.get("goal_topic", "/move_base/goal"))
+        self.offset = 0.0
+        self.started = threading.Event()
         self._lock = threading.Lock()
         self._pending: tuple[float, float] | None = None
         self._bad_commands = 0
@@ -76,14 +96,30 @@ class SimBridge:
         self.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
         self.plan_pub = rospy.Publisher("~plan", Path, queue_size=1, latch=True)
         self.outcome_pub = rospy.Publisher("~outcome", String, queue_size=1, latch=True)
+        self.result_pub = rospy.Publisher("~result", String, queue_size=1, latch=True)
+        self.distance = 0.0
         self.costmap_pub = rospy.Publisher("~local_costmap", OccupancyGrid, queue_size=2) if self.publish_costmap else None
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         self._msgs = {"Clock": Clock, "Odometry": Odometry, "LaserScan": LaserScan, "OccupancyGrid": OccupancyGrid, "Path": Path, "String": String}
         self.cmd_sub = rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=5)
         self._outcome_sent = False
+        self._start_subs: list[Any] = []
+        if self.start_trigger == "goal":
+            from std_msgs.msg import Empty
+
+            self._start_subs = [
+                rospy.Subscriber("~start", Empty, self._on_start, queue_size=1),
+                rospy.Subscriber(self.goal_topic, rospy.AnyMsg, self._on_start, queue_size=1),
+            ]
+        else:
+            self.started.set()
 
     # -- input ---------------------------------------------------------------------------
+    def _on_start(self, _msg: Any) -> None:
+        if not self.started.is_set():
+            self.started.set()
+
     def _on_cmd_vel(self, msg: Any) -> None:
         v, w = float(msg.linear.x), float(msg.angular.z)
         if not (math.isfinite(v) and math.isfinite(w)):
@@ -95,7 +131,7 @@ class SimBridge:
 
     # -- messages ------------------------------------------------------------------------
     def _stamp(self) -> Any:
-        return self.rospy.Time.from_sec(self.sim.time)
+        return self.rospy.Time.from_sec(self.offset + self.sim.time)
 
     def _grid_msg(self, data: np.ndarray, resolution: float, ox: float, oy: float, frame: str) -> Any:
         msg = self._msgs["OccupancyGrid"]()
@@ -112,8 +148,8 @@ class SimBridge:
         return msg
 
     def publish_static(self) -> None:
-        """map->odom, /map and the plan (latched)."""
-        from geometry_msgs.msg import PoseStamped, TransformStamped
+        """map->odom and /map (latched)."""
+        from geometry_msgs.msg import TransformStamped
 
         t = TransformStamped()
         t.header.stamp = self._stamp()
@@ -123,6 +159,11 @@ class SimBridge:
         self.static_tf.sendTransform(t)
         w = self.sim.world
         self.map_pub.publish(self._grid_msg(w.occupancy, w.resolution, w.origin_x, w.origin_y, self.map_frame))
+
+    def publish_plan(self) -> None:
+        """The simulator's global plan (latched)."""
+        from geometry_msgs.msg import PoseStamped
+
         path = self._msgs["Path"]()
         path.header.stamp = self._stamp()
         path.header.frame_id = self.map_frame
@@ -200,29 +241,64 @@ class SimBridge:
             sim.step_index += 1  # time goes on, the robot stays where the run ended
             sim.state.v = sim.state.w = 0.0
         else:
+            before = sim.state
             sim.step_physics()
+            self.distance += math.hypot(sim.state.x - before.x, sim.state.y - before.y)
             if sim.done and sim.outcome == "timeout" and not self.freeze_on_outcome:
                 sim.outcome = None
         if sim.done and not self._outcome_sent:
             self._outcome_sent = True
             text = sim.outcome if not sim.collision else f"collision at t={sim.collision['t']:.2f} s"
             self.outcome_pub.publish(self._msgs["String"](data=text))
+            end = sim.collision["t"] if sim.collision else sim.time
+            result = {"outcome": sim.outcome, "time": round(end, 4), "distance": round(self.distance, 4)}
+            self.result_pub.publish(self._msgs["String"](data=json.dumps(result)))
             self.rospy.loginfo(f"nav_sim_bridge: run ended: {text}")
         self.publish_state()
 
+    def hold(self) -> None:
+        """Publish the t = 0 world with a running ROS clock until the goal (or ~start) arrives."""
+        sim = self.sim
+        s = sim.state
+        centres, radii = sim.agent_discs()
+        scan = sim.lidar.measure(s.x, s.y, s.yaw, centres, radii, None)  # noise-free: the run's draws stay untouched
+        wall_start, k = time.monotonic(), 0
+        while not self.started.is_set() and not self.rospy.is_shutdown():
+            if k % sim.lidar_every == 0:
+                self.publish_scan(scan)
+            self.publish_state()
+            k += 1
+            self.offset = k * sim.dt
+            self._pace(wall_start, self.offset, held=True)
+        with self._lock:
+            self._pending = None  # commands sent while held are not part of the run
+
+    def _pace(self, wall_start: float, simulated: float, held: bool = False) -> None:
+        """Sleep until ``simulated`` seconds are due; a held world without a factor runs in real time."""
+        factor = self.real_time_factor if self.real_time_factor > 0 else (1.0 if held else 0.0)
+        if factor > 0:
+            delay = wall_start + simulated / factor - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+
     def spin(self) -> None:
-        """Step at the physics rate, paced by ``real_time_factor``, until ROS shuts down."""
+        """Hold until the goal, then step at the physics rate, paced by ``real_time_factor``, until ROS shuts down."""
+        from std_msgs.msg import Float64
+
         self.publish_static()
+        self.publish_state()
+        self.hold()
+        if self.rospy.is_shutdown():
+            return
+        self.rospy.Publisher("~start_offset", Float64, queue_size=1, latch=True).publish(Float64(self.offset))
+        self.rospy.loginfo(f"nav_sim_bridge: the scenario clock starts at ROS time {self.offset:.2f} s")
+        self.publish_plan()
         self.publish_state()
         wall_start = time.monotonic()
         sim_start = self.sim.time
         while not self.rospy.is_shutdown():
             self.step()
-            if self.real_time_factor > 0:
-                due = wall_start + (self.sim.time - sim_start) / self.real_time_factor
-                delay = due - time.monotonic()
-                if delay > 0:
-                    time.sleep(delay)
+            self._pace(wall_start, self.sim.time - sim_start)
 
 
 def build_simulation(params: dict[str, Any]) -> Simulation:
@@ -240,7 +316,7 @@ def main() -> int:
 
     rospy.init_node("nav_sim_bridge")
     names = ("scenario", "seed", "real_time_factor", "publish_costmap", "map_frame", "odom_frame",
-             "base_frame", "laser_frame", "freeze_on_outcome", "time_limit")
+             "base_frame", "laser_frame", "freeze_on_outcome", "time_limit", "start_trigger", "goal_topic")
     params = {n: rospy.get_param("~" + n) for n in names if rospy.has_param("~" + n)}
     try:
         sim = build_simulation(params)
@@ -248,5 +324,11 @@ def main() -> int:
         rospy.logfatal(f"nav_sim_bridge: cannot set up the simulation: {exc}")
         return 1
     rospy.loginfo(f"nav_sim_bridge: {sim.episode.name} seed {sim.episode.seed}, start {sim.episode.start}, goal {sim.episode.goal}")
-    SimBridge(sim, params).spin()
+    rospy.set_param("~episode_goal", [float(v) for v in sim.episode.goal])
+    try:
+        bridge = SimBridge(sim, params)
+    except ValueError as exc:
+        rospy.logfatal(f"nav_sim_bridge: {exc}")
+        return 1
+    bridge.spin()
     return 0

@@ -12,6 +12,7 @@ from geometry_msgs.msg import Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Empty, Float64
 
 
 class NavSimBridgeTest(unittest.TestCase):
@@ -26,6 +27,9 @@ class NavSimBridgeTest(unittest.TestCase):
         rospy.Subscriber("/scan", LaserScan, self.scans.append)
         rospy.Subscriber("/clock", Clock, self.clock.append)
         rospy.Subscriber("/nav_sim_bridge/local_costmap", OccupancyGrid, self.costmaps.append)
+        self.offsets = []
+        rospy.Subscriber("/nav_sim_bridge/start_offset", Float64, self.offsets.append)
+        self.start = rospy.Publisher("/nav_sim_bridge/start", Empty, queue_size=1, latch=True)
         self.cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=1)
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
@@ -37,7 +41,9 @@ class NavSimBridgeTest(unittest.TestCase):
         return predicate()
 
     def test_topics_and_motion(self):
-        self.assertTrue(self.wait_for(lambda: self.odom and self.scans and self.costmaps), "no odom/scan/costmap")
+        self.assertTrue(self.wait_for(lambda: self.odom and self.scans), "no odom/scan while held")
+        self.start.publish(Empty())  # the scenario clock starts (as with a move_base goal)
+        self.assertTrue(self.wait_for(lambda: self.offsets and self.costmaps), "the bridge did not start")
         scan = self.scans[-1]
         self.assertEqual(len(scan.ranges), 360)
         self.assertAlmostEqual(scan.range_min, 0.4, places=6)

@@ -76,12 +76,14 @@ def ros_env(tmp_path_factory):
             stop(proc)
 
 
-def test_bridge_publishes_and_the_robot_follows_cmd_vel(ros_env):
+def test_bridge_holds_until_the_goal_then_publishes_and_follows_cmd_vel(ros_env):
     import rospy
     from geometry_msgs.msg import Twist
-    from nav_msgs.msg import OccupancyGrid, Odometry
+    from move_base_msgs.msg import MoveBaseActionGoal
+    from nav_msgs.msg import OccupancyGrid, Odometry, Path
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import LaserScan
+    from std_msgs.msg import Float64
     from tf2_msgs.msg import TFMessage
 
     rospy.init_node("nav_sim_bridge_test", anonymous=True, disable_signals=True)
@@ -102,6 +104,30 @@ def test_bridge_publishes_and_the_robot_follows_cmd_vel(ros_env):
             pytest.fail("bridge exited: " + ros_env["bridge"].stdout.read().decode(errors="replace"))
         time.sleep(0.1)
     assert got["odom"], "no /odom from the bridge"
+    # Held: ROS time runs, the world waits at t = 0 and ignores commands, no plan yet.
+    offsets: list = []
+    plans: list = []
+    subs += [rospy.Subscriber("/nav_sim_bridge/start_offset", Float64, offsets.append),
+             rospy.Subscriber("/nav_sim_bridge/plan", Path, plans.append)]
+    push = Twist()
+    push.linear.x = 0.4
+    held_x = got["odom"][-1].pose.pose.position.x
+    held_clock = got["clock"][-1].clock.to_sec()
+    start = time.monotonic()
+    while time.monotonic() - start < 1.5:
+        cmd.publish(push)
+        time.sleep(0.1)
+    assert got["odom"][-1].pose.pose.position.x == held_x
+    assert got["clock"][-1].clock.to_sec() > held_clock + 1.0
+    assert not offsets and not plans and not got["costmap"]
+    # A move_base goal starts the scenario clock: ROS time = start_offset + scenario time.
+    goal_pub = rospy.Publisher("/move_base/goal", MoveBaseActionGoal, queue_size=1, latch=True)
+    goal_pub.publish(MoveBaseActionGoal())
+    deadline = time.monotonic() + 20
+    while not (offsets and plans) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert offsets and offsets[0].data > held_clock + 1.0, "the goal did not start the scenario clock"
+    assert plans and len(plans[0].poses) > 10
     bad = Twist()
     bad.linear.x = float("nan")  # malformed command: ignored, the node keeps running
     for _ in range(3):
