@@ -6,6 +6,7 @@ Examples::
     python -m nav_sim baseline --out results/baseline
     python -m nav_sim barn --planner pure_pursuit --worlds 0-299 --out results/barn
     python -m nav_sim export-map --scenario C1 --out maps/
+    python -m nav_sim agree --ros harness --scenario C1 --planner dwa --seeds 10 --out results/agree
 """
 
 from __future__ import annotations
@@ -156,6 +157,39 @@ def cmd_export_map(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_agree(args: argparse.Namespace) -> int:
+    """In-process runs against the same runs through ROS; exit status 1 when a scenario disagrees."""
+    from nav_sim.agreement import AgreementCriteria, agreement_markdown, check
+    from nav_sim.ros_runs import PLUGINS, RosRunConfig, run_ros
+
+    params = _parse_params(args.planner_param)
+    _check_planners([args.planner], params)
+    plugin = args.plugin or PLUGINS.get(args.planner)
+    if plugin is None:
+        raise SystemExit(f"error: no move_base plugin known for planner '{args.planner}': give --plugin")
+    config = RosRunConfig(path=args.ros, plugin=plugin, real_time_factor=args.rtf,
+                          log_dir=Path(args.out) / "logs")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    executive = "move_base" if args.ros == "move_base" else "controller"
+    seeds = list(range(args.seed_offset, args.seed_offset + args.seeds))
+
+    def show(side: str, scenario: str, seed: int, row: dict[str, Any]) -> None:
+        if not args.quiet:
+            detail = row.get("detail", "")
+            print(f"{scenario} seed {seed} {side}: {row.get('outcome')} t={row.get('time', float('nan')):.2f} "
+                  f"d={row.get('distance', float('nan')):.2f} {detail}", flush=True)
+
+    criteria = AgreementCriteria(args.success_points, args.relative)
+    results = check(args.scenario, seeds, args.planner, lambda s, k: run_ros(s, k, config, params, args.time_limit),
+                    executive, params, criteria, show, args.time_limit)
+    table = agreement_markdown(results, args.ros, args.planner)
+    (out / "agreement.md").write_text(table + "\n")
+    (out / "agreement.json").write_text(json.dumps(results, indent=1, default=float))
+    print(table)
+    return 0 if all(r["agree"] for r in results.values()) else 1
+
+
 def cmd_list(args: argparse.Namespace) -> int:
     """List scenarios and planners."""
     for name in BUILT_IN:
@@ -210,6 +244,23 @@ def build_parser() -> argparse.ArgumentParser:
     exp.add_argument("--scenario", required=True, help="C1..C4, a scenario file or barn:<i>")
     exp.add_argument("--out", required=True)
     exp.set_defaults(func=cmd_export_map)
+
+    agree = sub.add_parser("agree", help="agreement of in-process runs with the same runs through ROS")
+    agree.add_argument("--ros", choices=("harness", "move_base"), default="harness",
+                       help="the ROS side: bridge + local_planner_harness, or bridge + move_base (installed)")
+    agree.add_argument("--scenario", action="append", required=True, help="C1..C4 or a scenario file (repeatable)")
+    agree.add_argument("--planner", default="dwa", help="nav_sim planner of the in-process side")
+    agree.add_argument("--plugin", default="", help="its move_base plugin (default: known for dwa)")
+    agree.add_argument("--planner-param", action="append", default=[], help="key=value for both sides")
+    agree.add_argument("--seeds", type=int, default=10)
+    agree.add_argument("--seed-offset", type=int, default=0)
+    agree.add_argument("--rtf", type=float, default=2.0, help="the bridge's real_time_factor")
+    agree.add_argument("--time-limit", type=float, default=None, help="seconds (default: the scenario's)")
+    agree.add_argument("--success-points", type=float, default=10.0, help="allowed success difference (points)")
+    agree.add_argument("--relative", type=float, default=0.10, help="allowed mean time/distance difference")
+    agree.add_argument("--out", required=True)
+    agree.add_argument("--quiet", action="store_true")
+    agree.set_defaults(func=cmd_agree)
 
     lst = sub.add_parser("list", help="list scenarios and planners")
     lst.set_defaults(func=cmd_list)

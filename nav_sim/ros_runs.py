@@ -1,0 +1,333 @@
+"""One scenario run through ROS: the simulator bridge plus local_planner_harness or move_base.
+
+Each run gets its own roscore on a free port, the bridge (``scripts/nav_sim_bridge``, the
+scenario clock held until the goal), and either
+
+* ``harness``: ``local_planner_harness`` with the plugin, fed the bridge's local costmap and
+  plan (``~start`` starts the clock once the harness is up), or
+* ``move_base``: ``launch/nav_sim_move_base.launch`` (the real move_base, navfn and costmap_2d
+  must be installed), whose goal starts the clock;
+
+then waits for the bridge's latched ``~result`` (outcome, time, distance), or move_base's
+abort, and stops every process it started (by their process groups). Needs a sourced ROS
+environment in which the package is found (``rospack find hybrid_local_planner``).
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from nav_sim.planners.dwa_adapter import JACKAL_DIFF_DRIVE_PARAMS
+from nav_sim.robot import JACKAL_FOOTPRINT
+
+REPO = Path(__file__).resolve().parents[1]
+ROS_PATHS = ("harness", "move_base")
+
+#: nav_sim planner name -> the move_base plugin that runs the same planner.
+PLUGINS = {"dwa": "hybrid_local_planner/DWAPlannerROS"}
+
+
+class RosRunError(RuntimeError):
+    """A ROS run could not be set up or did not finish (the message says which process and why)."""
+
+
+@dataclass
+class RosRunConfig:
+    """How the ROS runs are made.
+
+    Attributes:
+        path: "harness" or "move_base".
+        plugin: base_local_planner plugin (pluginlib name).
+        real_time_factor: the bridge's real_time_factor (simulated seconds per wall second).
+        controller_frequency: control rate (Hz), the paper's 5.
+        log_dir: where each run's process logs go (a temporary folder when None).
+    """
+
+    path: str = "harness"
+    plugin: str = PLUGINS["dwa"]
+    real_time_factor: float = 2.0
+    controller_frequency: float = 5.0
+    log_dir: Path | None = None
+
+    def __post_init__(self) -> None:
+
+        """Check the fields; raise ValueError naming a bad one."""
+        if self.path not in ROS_PATHS:
+            raise ValueError(f"RosRunConfig.path must be one of {ROS_PATHS}, got {self.path!r}")
+        if not (math.isfinite(self.real_time_factor) and self.real_time_factor > 0):
+            raise ValueError(f"RosRunConfig.real_time_factor must be > 0, got {self.real_time_factor!r}")
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _start(cmd: list[str], log: Path, env: dict[str, str]) -> subprocess.Popen:
+    fh = open(log, "w")  # noqa: SIM115 - closed with the process
+    return subprocess.Popen(cmd, stdout=fh, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env,
+                            start_new_session=True)
+
+
+def _stop(proc: subprocess.Popen | None) -> None:
+    """SIGINT, then SIGTERM, then SIGKILL to the process group this module started."""
+    if proc is None:
+        return
+    for sig, wait in ((signal.SIGINT, 10.0), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+        if proc.poll() is not None:
+            break
+        try:
+            os.killpg(proc.pid, sig)
+            proc.wait(wait)
+        except (ProcessLookupError, subprocess.TimeoutExpired):
+            pass
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)  # what the group left behind
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+def _master_up(uri: str) -> bool:
+    import rosgraph
+
+    try:
+        rosgraph.Master("/nav_sim_ros_run", master_uri=uri).getPid()
+        return True
+    except Exception:  # noqa: BLE001 - not up yet
+        return False
+
+
+def _harness_params(plugin: str, frequency: float, planner_params: dict[str, Any]) -> dict[str, Any]:
+    name = plugin.split("/")[-1]
+    return {
+        "base_local_planner": plugin,
+        "controller_frequency": frequency,
+        "plan_topic": "/nav_sim_bridge/plan",
+        "local_costmap": {
+            "global_frame": "odom",
+            "robot_base_frame": "base_link",
+            "footprint": [[float(x), float(y)] for x, y in JACKAL_FOOTPRINT],
+            "footprint_padding": 0.01,
+            "costmap_topic": "/nav_sim_bridge/local_costmap",
+            "rolling_window": True,
+        },
+        name: {**JACKAL_DIFF_DRIVE_PARAMS, **planner_params},
+    }
+
+
+def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict[str, Any] | None = None,
+            time_limit: float | None = None) -> dict[str, Any]:
+    """One run of ``scenario`` / ``seed`` through ROS; returns outcome, time, distance (and details).
+
+    Raises:
+        RosRunError: a process did not start or died, or the run did not end in time.
+    """
+    from nav_sim.scenario import load_scenario
+
+    sc = load_scenario(scenario)
+    limit = float(time_limit if time_limit is not None else sc.sim.time_limit)
+    port = _free_port()
+    uri = f"http://127.0.0.1:{port}"
+    logs = Path(config.log_dir or tempfile.mkdtemp(prefix="nav_sim_ros_"))
+    logs = logs / f"{config.path}_{Path(scenario).stem}_s{seed}"
+    logs.mkdir(parents=True, exist_ok=True)
+    env = dict(os.environ, ROS_MASTER_URI=uri, ROS_IP="127.0.0.1", ROS_HOME=str(logs / "ros_home"))
+    env["PYTHONPATH"] = os.pathsep.join([str(REPO), env.get("PYTHONPATH", "")])
+    procs: list[subprocess.Popen] = []
+    try:
+        procs.append(_start(["roscore", "-p", str(port)], logs / "roscore.log", env))
+        deadline = time.monotonic() + 30
+        while not _master_up(uri):
+            if time.monotonic() > deadline or procs[0].poll() is not None:
+                raise RosRunError(f"roscore did not come up (see {logs / 'roscore.log'})")
+            time.sleep(0.2)
+        import rosgraph
+
+        master = rosgraph.masterapi.Master("/nav_sim_ros_run", master_uri=uri)
+        master.setParam("/use_sim_time", True)
+        bridge = [sys.executable, str(REPO / "scripts" / "nav_sim_bridge"), "__name:=nav_sim_bridge",
+                  f"_scenario:={scenario}", f"_seed:={seed}", f"_real_time_factor:={config.real_time_factor}",
+                  f"_time_limit:={limit}", f"_publish_costmap:={'true' if config.path == 'harness' else 'false'}"]
+        procs.append(_start(bridge, logs / "bridge.log", env))
+        if config.path == "harness":
+            for key, value in _flatten("/harness", _harness_params(config.plugin, config.controller_frequency,
+                                                                    planner_params or {})):
+                master.setParam(key, value)
+            procs.append(_start(["rosrun", "hybrid_local_planner", "local_planner_harness", "__name:=harness"],
+                                logs / "harness.log", env))
+        else:
+            params_file = logs / "dwa_params.yaml"
+            params_file.write_text(yaml.safe_dump({**JACKAL_DIFF_DRIVE_PARAMS, **(planner_params or {})}))
+            procs.append(_start(["roslaunch", "--skip-log-check", "hybrid_local_planner", "nav_sim_move_base.launch",
+                                 f"base_local_planner:={config.plugin}", f"dwa_params:={params_file}",
+                                 f"controller_frequency:={config.controller_frequency}"], logs / "move_base.log", env))
+        return _drive(config, uri, procs, logs, limit)
+    finally:
+        for proc in reversed(procs):
+            _stop(proc)
+
+
+def _flatten(prefix: str, value: Any) -> list[tuple[str, Any]]:
+    if isinstance(value, dict):
+        out: list[tuple[str, Any]] = []
+        for k, v in value.items():
+            out += _flatten(f"{prefix}/{k}", v)
+        return out
+    return [(prefix, value)]
+
+
+def _drive(config: RosRunConfig, uri: str, procs: list[subprocess.Popen], logs: Path, limit: float) -> dict[str, Any]:
+    """Start the clock (goal or ~start), wait for the result; runs in a child process of its own for rospy."""
+    cmd = [sys.executable, "-m", "nav_sim.ros_runs", "--drive", config.path, "--limit", str(limit),
+           "--rtf", str(config.real_time_factor)]
+    env = dict(os.environ, ROS_MASTER_URI=uri, ROS_IP="127.0.0.1")
+    env["PYTHONPATH"] = os.pathsep.join([str(REPO), env.get("PYTHONPATH", "")])
+    wall_limit = limit / config.real_time_factor * 3 + 120
+    driver = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, text=True,
+                              start_new_session=True)
+    try:
+        out, _ = driver.communicate(timeout=wall_limit)
+    except subprocess.TimeoutExpired:
+        _stop(driver)
+        raise RosRunError(f"the run did not end within {wall_limit:.0f} s of wall time (logs in {logs})") from None
+    (logs / "driver.log").write_text(out)
+    lines = [ln for ln in out.splitlines() if ln.startswith("RESULT ")]
+    if not lines:
+        dead = [p.args[0] if isinstance(p.args, list) else p.args for p in procs if p.poll() is not None]
+        raise RosRunError(f"no result (exited: {dead}; logs in {logs}): {out[-400:]}")
+    result = json.loads(lines[-1][len("RESULT "):])
+    result["logs"] = str(logs)
+    return result
+
+
+def _driver_main(argv: list[str]) -> int:
+    """Child process: wait for the loop, start the scenario clock, wait for the outcome."""
+    import argparse
+
+    import rospy
+    from nav_msgs.msg import Odometry
+    from std_msgs.msg import Empty, Float64, String
+
+    p = argparse.ArgumentParser()
+    p.add_argument("--drive", choices=ROS_PATHS, required=True)
+    p.add_argument("--limit", type=float, required=True)
+    p.add_argument("--rtf", type=float, required=True)
+    a = p.parse_args(argv)
+    rospy.init_node("nav_sim_ros_run", anonymous=True, disable_signals=True)
+    lock = threading.Lock()
+    got: dict[str, Any] = {"result": None, "offset": None, "odom": []}
+
+    def on_result(m: String) -> None:
+        with lock:
+            got["result"] = json.loads(m.data)
+
+    def on_offset(m: Float64) -> None:
+        with lock:
+            got["offset"] = m.data
+
+    def on_odom(m: Odometry) -> None:
+        with lock:
+            got["odom"].append((m.header.stamp.to_sec(), m.pose.pose.position.x, m.pose.pose.position.y))
+
+    rospy.Subscriber("/nav_sim_bridge/result", String, on_result, queue_size=1)
+    rospy.Subscriber("/nav_sim_bridge/start_offset", Float64, on_offset, queue_size=1)
+    rospy.Subscriber("/odom", Odometry, on_odom, queue_size=1000)
+    wall0 = time.monotonic()
+    client = None
+    if a.drive == "harness":
+        start_pub = rospy.Publisher("/nav_sim_bridge/start", Empty, queue_size=1, latch=True)
+        deadline = time.monotonic() + 60
+        while not _node_subscribed("/nav_sim_bridge/local_costmap", "/harness"):
+            if time.monotonic() > deadline:
+                print("RESULT " + json.dumps({"outcome": "error", "detail": "the harness did not subscribe"}), flush=True)
+                return 1
+            time.sleep(0.1)
+        time.sleep(0.5)  # the harness takes its plan from the latched topic once the clock starts
+        start_pub.publish(Empty())
+    else:
+        import actionlib
+        from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+
+        client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+        if not client.wait_for_server(rospy.Duration(0)) and not _wait_server(client, 120.0):
+            print("RESULT " + json.dumps({"outcome": "error", "detail": "no move_base action server"}), flush=True)
+            return 1
+        goal = _bridge_goal()
+        g = MoveBaseGoal()
+        g.target_pose.header.frame_id = "map"
+        g.target_pose.header.stamp = rospy.Time.now()
+        g.target_pose.pose.position.x, g.target_pose.pose.position.y = goal[0], goal[1]
+        g.target_pose.pose.orientation.z = math.sin(goal[2] / 2.0)
+        g.target_pose.pose.orientation.w = math.cos(goal[2] / 2.0)
+        client.send_goal(g)
+    from actionlib_msgs.msg import GoalStatus
+
+    wall_limit = a.limit / a.rtf * 3 + 90
+    while time.monotonic() - wall0 < wall_limit:
+        time.sleep(0.05)
+        with lock:
+            result, offset = got["result"], got["offset"]
+        if result is not None:
+            print("RESULT " + json.dumps(result), flush=True)
+            return 0
+        if client is not None and offset is not None and client.get_state() == GoalStatus.ABORTED:
+            time.sleep(0.3)
+            with lock:
+                pts = [(t - offset, x, y) for t, x, y in got["odom"] if t >= offset]
+            length = sum(math.hypot(b[1] - q[1], b[2] - q[2]) for q, b in itertools.pairwise(pts))
+            now = rospy.get_time() - offset
+            print("RESULT " + json.dumps({"outcome": "aborted", "time": round(now, 4), "distance": round(length, 4)}), flush=True)
+            return 0
+    print("RESULT " + json.dumps({"outcome": "error", "detail": "no outcome in time"}), flush=True)
+    return 1
+
+
+def _wait_server(client: Any, seconds: float) -> bool:
+    waiter = threading.Thread(target=client.wait_for_server, daemon=True)
+    waiter.start()
+    waiter.join(seconds)
+    return not waiter.is_alive()
+
+
+def _bridge_goal() -> tuple[float, float, float]:
+    """The goal of the bridge's episode (its parameter ~episode_goal: odd seeds may swap the ends)."""
+    import rospy
+
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline:
+        if rospy.has_param("/nav_sim_bridge/episode_goal"):
+            return tuple(float(v) for v in rospy.get_param("/nav_sim_bridge/episode_goal"))  # type: ignore[return-value]
+        time.sleep(0.1)
+    raise RosRunError("the bridge did not publish its episode goal (~episode_goal)")
+
+
+def _node_subscribed(topic: str, node: str) -> bool:
+    import rosgraph
+
+    try:
+        _, subs, _ = rosgraph.Master("/nav_sim_ros_run").getSystemState()
+    except Exception:  # noqa: BLE001 - master busy
+        return False
+    return any(t == topic and node in nodes for t, nodes in subs)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) > 1 and sys.argv[1] == "--drive":
+        sys.exit(_driver_main(sys.argv[1:]))
+    raise SystemExit("nav_sim.ros_runs is a library; use 'python -m nav_sim agree'")
