@@ -25,6 +25,7 @@ from nav_sim.inflation import LETHAL_OBSTACLE, NO_INFORMATION
 from nav_sim.raytrace import polygon_outline_cells
 
 EXECUTIVES = ("move_base", "controller")
+GLOBAL_PLANNERS = ("navfn", "dijkstra")
 
 
 @dataclass
@@ -36,6 +37,8 @@ class MoveBaseParams:
     Attributes:
         executive: "move_base" (this state machine) or "controller" (local_planner_harness: the
             controller every cycle, no replanning after failures, no recovery).
+        base_global_planner: "navfn" (navfn's potential and gradient path, :mod:`nav_sim.navfn`)
+            or "dijkstra" (8-connected Dijkstra through cell centres).
         planner_frequency: global replanning rate (Hz); 0 plans once per goal and again only
             when the controller fails.
         planner_patience: seconds of failed planning before the recoveries start.
@@ -58,6 +61,7 @@ class MoveBaseParams:
     """
 
     executive: str = "move_base"
+    base_global_planner: str = "navfn"
     planner_frequency: float = 0.0
     planner_patience: float = 5.0
     controller_patience: float = 15.0
@@ -80,6 +84,10 @@ class MoveBaseParams:
         """Check the fields; raise ValueError naming a bad one."""
         if self.executive not in EXECUTIVES:
             raise ValueError(f"MoveBaseParams.executive must be one of {EXECUTIVES}, got {self.executive!r}")
+        if self.base_global_planner not in GLOBAL_PLANNERS:
+            raise ValueError(
+                f"MoveBaseParams.base_global_planner must be one of {GLOBAL_PLANNERS}, got {self.base_global_planner!r}"
+            )
         for name in ("planner_frequency", "planner_patience", "controller_patience", "oscillation_timeout",
                      "oscillation_distance", "conservative_reset_dist", "circumscribed_radius"):
             value = getattr(self, name)

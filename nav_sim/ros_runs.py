@@ -174,7 +174,7 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
         else:
             params_file = logs / "dwa_params.yaml"
             params_file.write_text(yaml.safe_dump({**JACKAL_DIFF_DRIVE_PARAMS, **(planner_params or {})}))
-            procs.append(_start(["roslaunch", "--skip-log-check", "hybrid_local_planner", "nav_sim_move_base.launch",
+            procs.append(_start(["roslaunch", "--skip-log-check", str(REPO / "launch" / "nav_sim_move_base.launch"),
                                  f"base_local_planner:={config.plugin}", f"dwa_params:={params_file}",
                                  f"controller_frequency:={config.controller_frequency}"], logs / "move_base.log", env))
         return _drive(config, uri, procs, logs, limit)

@@ -27,6 +27,7 @@ from nav_sim.grid import GridMap
 from nav_sim.inflation import INSCRIBED_INFLATED_OBSTACLE, NO_INFORMATION, footprint_radii
 from nav_sim.lidar import Lidar, LidarParams, front_distance
 from nav_sim.move_base import MoveBaseParams, footprint_blocked, make_executive
+from nav_sim.navfn import navfn_plan
 from nav_sim.planners.protocol import LocalPlanner, PlannerInput
 from nav_sim.robot import RobotParams, RobotState, step_robot, transform_footprint
 
@@ -260,11 +261,17 @@ class Simulation:
             self._global_stale = False
         return self.global_costs
 
+    def _plan_on(self, costs: np.ndarray, start: tuple[float, float]) -> np.ndarray:
+        """The chosen global planner's plan from ``start`` to the goal (raises PlanningError)."""
+        g = self.global_costmap.geometry
+        if self.episode.move_base.base_global_planner == "navfn":
+            return navfn_plan(costs, g.resolution, g.origin_x, g.origin_y, start, self.episode.goal)
+        return plan_path(costs, g.resolution, g.origin_x, g.origin_y, start, self.episode.goal, DijkstraParams())
+
     def make_plan(self, start: tuple[float, float, float]) -> np.ndarray:
         """Global plan from ``start`` to the goal on the global costmap."""
-        g = self.global_costmap.geometry
         try:
-            return plan_path(self._global_costs(), g.resolution, g.origin_x, g.origin_y, start[:2], self.episode.goal, DijkstraParams())
+            return self._plan_on(self._global_costs(), start[:2])
         except PlanningError as exc:
             raise ScenarioError(f"scenario {self.episode.name}: {exc}") from None
 
@@ -438,7 +445,7 @@ class Simulation:
         if cell is not None:
             costs[cell[1], cell[0]] = 0
         try:
-            return plan_path(costs, g.resolution, g.origin_x, g.origin_y, (s.x, s.y), self.episode.goal, DijkstraParams())
+            return self._plan_on(costs, (s.x, s.y))
         except PlanningError:
             return None
 
