@@ -68,8 +68,8 @@ def potential(weights: np.ndarray, source: tuple[int, int], target: tuple[int, i
         if h >= BLOCKED:
             continue
         left, right, up, down = pot[n - 1], pot[n + 1], pot[n - nx], pot[n + nx]
-        tc = left if left < right else right
-        ta = up if up < down else down
+        tc = min(right, left)
+        ta = min(down, up)
         dc = tc - ta
         if dc < 0:
             dc = -dc

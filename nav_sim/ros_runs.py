@@ -169,8 +169,7 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
             for key, value in _flatten("/harness", _harness_params(config.plugin, config.controller_frequency,
                                                                     planner_params or {})):
                 master.setParam(key, value)
-            procs.append(_start(["rosrun", "hybrid_local_planner", "local_planner_harness", "__name:=harness"],
-                                logs / "harness.log", env))
+            procs.append(_start([_harness_executable(env), "__name:=harness"], logs / "harness.log", env))
         else:
             params_file = logs / "dwa_params.yaml"
             params_file.write_text(yaml.safe_dump({**JACKAL_DIFF_DRIVE_PARAMS, **(planner_params or {})}))
@@ -181,6 +180,15 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
     finally:
         for proc in reversed(procs):
             _stop(proc)
+
+
+def _harness_executable(env: dict[str, str]) -> str:
+    """The first local_planner_harness of the sourced workspaces (rosrun asks when it finds several)."""
+    found = subprocess.run(["catkin_find", "--first-only", "--libexec", "hybrid_local_planner", "local_planner_harness"],
+                           capture_output=True, text=True, env=env).stdout.split()
+    if not found:
+        raise RosRunError("local_planner_harness not found: build the package and source its workspace")
+    return found[0]
 
 
 def _flatten(prefix: str, value: Any) -> list[tuple[str, Any]]:
