@@ -180,6 +180,12 @@ def cmd_agree(args: argparse.Namespace) -> int:
             print(f"{scenario} seed {seed} {side}: {row.get('outcome')} t={row.get('time', float('nan')):.2f} "
                   f"d={row.get('distance', float('nan')):.2f} {detail}", flush=True)
 
+    import signal
+
+    def stop(signum: int, _frame: Any) -> None:
+        raise SystemExit(f"stopped by signal {signum}")  # unwinds the runs, which stop their processes
+
+    signal.signal(signal.SIGTERM, stop)
     criteria = AgreementCriteria(args.success_points, args.relative)
     results = check(args.scenario, seeds, args.planner, lambda s, k: run_ros(s, k, config, params, args.time_limit),
                     executive, params, criteria, show, args.time_limit)

@@ -212,8 +212,9 @@ def _drive(config: RosRunConfig, uri: str, procs: list[subprocess.Popen], logs: 
     try:
         out, _ = driver.communicate(timeout=wall_limit)
     except subprocess.TimeoutExpired:
-        _stop(driver)
         raise RosRunError(f"the run did not end within {wall_limit:.0f} s of wall time (logs in {logs})") from None
+    finally:
+        _stop(driver)
     (logs / "driver.log").write_text(out)
     lines = [ln for ln in out.splitlines() if ln.startswith("RESULT ")]
     if not lines:
