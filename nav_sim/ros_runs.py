@@ -185,7 +185,7 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
 def _harness_executable(env: dict[str, str]) -> str:
     """The first local_planner_harness of the sourced workspaces (rosrun asks when it finds several)."""
     found = subprocess.run(["catkin_find", "--first-only", "--libexec", "hybrid_local_planner", "local_planner_harness"],
-                           capture_output=True, text=True, env=env).stdout.split()
+                           capture_output=True, text=True, env=env, check=False).stdout.split()
     if not found:
         raise RosRunError("local_planner_harness not found: build the package and source its workspace")
     return found[0]
