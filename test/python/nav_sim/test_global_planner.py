@@ -146,4 +146,6 @@ def test_plan_is_made_once_unless_replanning_is_asked_for():
     sim = Simulation(episode)
     sim.run(again)
     assert len(again.plans) == 3  # the goal's plan, then at t = 1 s and 2 s
-    assert again.plans[-1][0, 0] == pytest.approx(sim.trace().cycles[9, 1], abs=1e-9)  # where the robot was at 2 s
+    # navfn's plan starts at the corner of the robot's cell at 2 s (cell coordinates x resolution)
+    robot_x = sim.trace().cycles[9, 1]
+    assert again.plans[-1][0, 0] == pytest.approx(np.floor(robot_x / 0.05) * 0.05, abs=1e-9)
