@@ -178,6 +178,10 @@ class NavigationHost:
         """A plan from the current pose on the current global costmap, or None."""
         raise NotImplementedError
 
+    def initial_plan(self) -> np.ndarray:
+        """The plan made when the episode was set up (what the bridge publishes as ``~plan``)."""
+        raise NotImplementedError
+
     def hand_plan(self, plan: np.ndarray) -> None:
         """Give the controller a new plan (setPlan)."""
         raise NotImplementedError
@@ -394,12 +398,8 @@ class ControllerOnly:
         self.behaviour: RotateRecovery | None = None
 
     def goal_received(self) -> None:
-        """The plan is handed over at once (the harness takes it from a latched topic)."""
-        plan = self.host.make_global_plan()
-        if plan is None:
-            self.aborted = "no global plan"
-            return
-        self.host.hand_plan(plan)
+        """The episode's plan is handed over at once (the harness takes the bridge's latched ~plan)."""
+        self.host.hand_plan(self.host.initial_plan())
         self.events.append((self.host.time, "plan"))
 
     def cycle(self) -> None:

@@ -449,6 +449,10 @@ class Simulation:
         except PlanningError:
             return None
 
+    def initial_plan(self) -> np.ndarray:
+        """The plan made when the episode was set up."""
+        return self._first_plan if self._first_plan is not None else self.plan
+
     def hand_plan(self, plan: np.ndarray) -> None:
         """Give the planner a new global plan (setPlan)."""
         if self._first_plan is None:

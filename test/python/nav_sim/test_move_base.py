@@ -40,6 +40,10 @@ class FakeHost:
         self.log.append((self.time, "make_plan"))
         return PLAN if self.plan_ok(self.time) else None
 
+    def initial_plan(self):
+        self.log.append((self.time, "initial_plan"))
+        return PLAN
+
     def hand_plan(self, plan):
         self.log.append((self.time, "set_plan"))
 
@@ -176,8 +180,8 @@ def test_controller_only_loop_never_replans_and_stops_on_failure():
     host = FakeHost(valid=lambda t: t > 0.5)
     loop = ControllerOnly(MoveBaseParams(executive="controller"), host)
     run_cycles(loop, host, 1.0)
-    assert [what for _t, what in host.log[:3]] == ["make_plan", "set_plan", "control"]
-    assert len([1 for _t, what in host.log if what == "make_plan"]) == 1
+    assert [what for _t, what in host.log[:3]] == ["initial_plan", "set_plan", "control"]
+    assert not [1 for _t, what in host.log if what == "make_plan"]
     assert host.published[0] == (0.0, 0.0, 0.0) and host.published[-1] == (0.8, 0.3, 0.1)
 
 
