@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from nav_sim.agents import DiscAgent
 from nav_sim.costmap import CostmapParams
 from nav_sim.grid import GridMap
 from nav_sim.lidar import LidarParams
@@ -119,8 +120,34 @@ def optimal_time(world: int) -> float:
     return reference_path_length(world) / MAX_SPEED
 
 
+#: The challenge's clock starts once the robot is this far (m) from its start.
+START_MOVE_DISTANCE = 0.1
+
+
+def traversal_time(states: np.ndarray, end_time: float) -> float:
+    """AT of the challenge: from the first moment the robot is :data:`START_MOVE_DISTANCE` from
+    its first pose to ``end_time``; ``end_time`` itself when it never got that far.
+
+    Args:
+        states: (T, >= 3) rows [t, x, y, ...] of the run, the first row at the start.
+        end_time: when the run ended (s).
+    """
+    states = np.asarray(states, dtype=np.float64)
+    if len(states) == 0:
+        return float(end_time)
+    moved = np.hypot(states[:, 1] - states[0, 1], states[:, 2] - states[0, 2]) >= START_MOVE_DISTANCE
+    if not np.any(moved):
+        return float(end_time)
+    return float(end_time - states[int(np.argmax(moved)), 0])
+
+
 def barn_score(success: bool, traversal_time: float, optimal: float) -> float:
-    """One trial's score: success * OT / clip(AT, 2 OT, 8 OT)."""
+    """One trial's score, the BARN Challenge's navigation metric: success * OT / clip(AT, 2 OT, 8 OT).
+
+    OT is the reference path length over 2 m/s (:func:`optimal_time`), AT the traversal time
+    (:func:`traversal_time`). Source: the challenge's evaluation script ``run.py`` in the
+    repository Daffan/the-barn-challenge on GitHub.
+    """
     if not success:
         return 0.0
     if not (math.isfinite(traversal_time) and math.isfinite(optimal) and optimal > 0):
@@ -128,23 +155,91 @@ def barn_score(success: bool, traversal_time: float, optimal: float) -> float:
     return optimal / min(max(traversal_time, 2.0 * optimal), 8.0 * optimal)
 
 
-def barn_episode(world: int, seed: int = 0, known_map: bool = False, replan_period: float = 1.0) -> Episode:
+#: Where people walk in the BARN variant with people: bands of y (m) across the route in the
+#: entry corridor and in the open space behind the obstacle field, and the x range they cross.
+PEOPLE_BANDS = ((4.0, 4.8), (10.0, 12.5))
+PEOPLE_X = (-4.1, -0.4)
+PEOPLE_RADIUS = 0.25
+PEOPLE_SPEED = (0.5, 1.2)
+PEOPLE_START = (0.0, 15.0)
+
+
+def barn_people(world: int, seed: int, count: int) -> list[DiscAgent]:
+    """``count`` people (discs of 0.25 m) walking back and forth across the robot's route.
+
+    Each person picks (seeded by world and trial) one of :data:`PEOPLE_BANDS` - the entry corridor
+    or the open space behind the obstacle field, so nobody walks through the field itself - a
+    height in it, a direction, a speed in :data:`PEOPLE_SPEED` and a start time in
+    :data:`PEOPLE_START`; they stand at their first end until then and never leave their line.
+    """
+    if count < 0:
+        raise ValueError(f"BARN people count must be >= 0, got {count}")
+    rng = np.random.default_rng([int(seed), _check_index(world), 0xBA27])
+    people = []
+    for k in range(count):
+        lo, hi = PEOPLE_BANDS[int(rng.integers(len(PEOPLE_BANDS)))]
+        y = float(rng.uniform(lo, hi))
+        ends = [PEOPLE_X[0], PEOPLE_X[1]] if rng.random() < 0.5 else [PEOPLE_X[1], PEOPLE_X[0]]
+        people.append(
+            DiscAgent(
+                name=f"person{k}",
+                radius=PEOPLE_RADIUS,
+                waypoints=np.array([[ends[0], y], [ends[1], y]]),
+                speed=float(rng.uniform(*PEOPLE_SPEED)),
+                start_time=float(rng.uniform(*PEOPLE_START)),
+                loop=True,
+            )
+        )
+    return people
+
+
+def barn_scenario(world: int, people: int = 0) -> str:
+    """The batch scenario string of a BARN world: ``barn:<i>`` or ``barn:<i>:people=<n>``."""
+    return f"barn:{_check_index(world)}" + (f":people={int(people)}" if people else "")
+
+
+def parse_barn_scenario(text: str) -> tuple[int, int]:
+    """(world, people) of a ``barn:<i>[:people=<n>]`` string; ValueError naming the problem."""
+    parts = text.split(":")
+    if parts[0] != "barn" or len(parts) not in (2, 3):
+        raise ValueError(f"BARN scenario must be 'barn:<world>' or 'barn:<world>:people=<n>', got '{text}'")
+    try:
+        world = int(parts[1])
+        people = int(parts[2].removeprefix("people=")) if len(parts) == 3 else 0
+    except ValueError:
+        raise ValueError(f"BARN scenario must be 'barn:<world>' or 'barn:<world>:people=<n>', got '{text}'") from None
+    if len(parts) == 3 and not parts[2].startswith("people="):
+        raise ValueError(f"BARN scenario option must be 'people=<n>', got '{parts[2]}' in '{text}'")
+    if people < 0:
+        raise ValueError(f"BARN people count must be >= 0, got {people} in '{text}'")
+    return _check_index(world), people
+
+
+def barn_variant(people: int) -> str:
+    """The name results of a BARN variant carry: ``BARN``, or ``BARN+<n>p`` with people."""
+    return "BARN" if people == 0 else f"BARN+{people}p"
+
+
+def barn_episode(
+    world: int, seed: int = 0, known_map: bool = False, replan_period: float = 1.0, people: int = 0
+) -> Episode:
     """Episode for one BARN trial: challenge start and goal, 1 m success radius, 100 s limit,
     a Jackal with a 270 degree planar laser (720 beams, 0.1 m minimum range).
 
     Args:
         world: world index 0..299.
-        seed: trial seed (sensor noise).
+        seed: trial seed (sensor noise, and the people's draws).
         known_map: give the robot the world's map. The challenge does not: by default both
             costmaps learn the obstacles from the laser and the global path is replanned every
             ``replan_period`` seconds on what has been seen.
         replan_period: replanning period (s) when the map is not known.
+        people: people walking across the route (:func:`barn_people`); 0 is the challenge.
     """
     index = _check_index(world)
     return Episode(
         name=f"barn_{index:03d}",
         world=barn_world(index),
-        agents=[],
+        agents=barn_people(index, seed, people),
         start=START,
         goal=GOAL,
         seed=int(seed),
@@ -157,5 +252,5 @@ def barn_episode(world: int, seed: int = 0, known_map: bool = False, replan_peri
             known_map=known_map,
             replan_period=None if known_map else replan_period,
         ),
-        meta={"world": index, "optimal_time": optimal_time(index), "known_map": known_map},
+        meta={"world": index, "optimal_time": optimal_time(index), "known_map": known_map, "people": int(people)},
     )

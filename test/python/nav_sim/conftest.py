@@ -1,4 +1,4 @@
-"""Shared fixtures: the repository root on sys.path and the shared data folder."""
+"""Shared fixtures: the repository root and test/support on sys.path, and the shared data folder."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[3]
-if str(REPO) not in sys.path:
-    sys.path.insert(0, str(REPO))
+for folder in (REPO, REPO / "test" / "support"):
+    if str(folder) not in sys.path:
+        sys.path.insert(0, str(folder))
 os.environ.setdefault("HLP_SHARED_DIR", str(REPO.parent / "shared"))

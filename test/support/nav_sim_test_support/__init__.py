@@ -1,0 +1,1 @@
+"""Planners and helpers for the nav_sim tests (not shipped)."""
