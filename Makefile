@@ -1,13 +1,17 @@
 # hybrid_local_planner: the two commands of the README, and a few more.
 #   make test    set up from nothing (idempotent) and run every test
-#   make run     the main job: the paper's scenarios C1-C4 in the simulator, every planner, table + plots
+#   make run     the main job: the paper's table, C1-C4 x planners x 10 seeds in the simulator, + figures
 #   make setup   only the setup: Debian packages, venv, catkin build
 #   make bench   the benchmarks (figures, not pass/fail)
 .PHONY: test run setup bench help
 
 SEEDS ?= 10
 RESULTS ?= results/evaluation
-PLANNERS ?= dwa pure_pursuit
+# Planners that are not available yet are reported and skipped (the run goes on with the others).
+PLANNERS ?= dwa sac hybrid
+# Worker processes (default: one per core) and, optionally, a Ray cluster to run on.
+WORKERS ?=
+RAY ?=
 
 help:
 	@sed -n 's/^#   //p' Makefile
@@ -19,9 +23,9 @@ setup:
 	@bash tools/setup.sh
 
 run: setup
-	@bash -c 'source tools/env.sh && python -m nav_sim run \
-		--scenario C1 --scenario C2 --scenario C3 --scenario C4 \
-		$(foreach p,$(PLANNERS),--planner $(p)) --seeds $(SEEDS) --out $(RESULTS)'
+	@bash -c 'source tools/env.sh && python -m nav_sim evaluate \
+		$(foreach p,$(PLANNERS),--planner $(p)) --seeds $(SEEDS) --out $(RESULTS) \
+		$(if $(WORKERS),--workers $(WORKERS)) $(if $(RAY),--ray $(RAY))'
 
 bench: setup
 	@bash -c 'source tools/env.sh && for b in bench/bench_*.py; do echo "== $$b"; python "$$b" || exit 1; done'

@@ -1,32 +1,43 @@
-"""Command line: run scenarios or BARN with a planner, write tables and plots.
+"""Command line: run scenarios or BARN with planners, write tables and figures.
 
 Examples::
 
-    python -m nav_sim run --scenario C3 --planner pure_pursuit --seeds 10 --out results/
+    python -m nav_sim evaluate --out results/evaluation       # the paper's table: C1-C4 x dwa, sac, hybrid
+    python -m nav_sim run --scenario C3 --planner pure_pursuit --seeds 10 --out results/c3
+    python -m nav_sim run --scenario C1 --planner dwa --grid sim_time=1.2,1.7 --ray auto --out results/grid
     python -m nav_sim baseline --out results/baseline
-    python -m nav_sim barn --planner pure_pursuit --worlds 0-299 --out results/barn
+    python -m nav_sim barn --planner dwa --worlds 0-299 --people 2 --with-static --out results/barn
     python -m nav_sim export-map --scenario C1 --out maps/
+
+Batch commands run on local worker processes (``--workers``, default one per core), in this
+process (``--backend serial``) or on a Ray cluster (``--ray ADDRESS``); a run that hangs past
+``--run-timeout`` or whose worker dies is recorded as failed and the batch goes on.
 """
 
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from nav_sim.barn import NUM_WORLDS, barn_world
-from nav_sim.batch import BatchRunner, Job
+from nav_sim.barn import NUM_WORLDS, barn_scenario, barn_variant, barn_world, parse_barn_scenario
+from nav_sim.barn_report import write_barn_report
+from nav_sim.batch import Job
 from nav_sim.map_io import save_map_yaml
 from nav_sim.metrics import aggregate, run_metrics
+from nav_sim.paper_table import PAPER_PLANNERS
 from nav_sim.planners.dwa_adapter import PlannerUnavailable
 from nav_sim.planners.registry import available_planners, make_planner
-from nav_sim.plots import plot_timeseries, plot_trajectories
+from nav_sim.plots import plot_scenario_figures
 from nav_sim.report import markdown_table, write_summary
 from nav_sim.scenario import BUILT_IN, load_scenario
 from nav_sim.simulation import RunResult
+from nav_sim.sweep import BACKENDS, DEFAULT_RUN_TIMEOUT, RayUnavailable, SweepProgress, make_backend
 
 #: Runs per scenario in the paper: 10 for C1-C3, 3 for C4.
 PAPER_SEEDS = {"C1": 10, "C2": 10, "C3": 10, "C4": 3}
@@ -59,28 +70,74 @@ def _parse_worlds(text: str) -> list[int]:
     return worlds
 
 
-def _check_planners(planners: Sequence[str], params: dict[str, Any]) -> None:
+def _planner_problem(spec: str, params: dict[str, Any]) -> str | None:
+    """Why ``spec`` cannot be created, or None when it can."""
+    try:
+        make_planner(spec, params)
+    except (PlannerUnavailable, ValueError, TypeError) as exc:
+        return str(exc)
+    return None
+
+
+def _check_planners(planners: Sequence[str], params: dict[str, Any], skip_unavailable: bool = False) -> list[str]:
+    """The planners that can run. An unavailable one stops the command, or with
+    ``skip_unavailable`` is reported on stderr and left out (none left stops it too)."""
+    usable = []
     for spec in planners:
-        try:
-            make_planner(spec, params)
-        except (PlannerUnavailable, ValueError, TypeError) as exc:
-            raise SystemExit(f"error: {exc}") from None
+        problem = _planner_problem(spec, params)
+        if problem is None:
+            usable.append(spec)
+        elif skip_unavailable:
+            print(f"skipping planner '{spec}': {problem}", file=sys.stderr)
+        else:
+            raise SystemExit(f"error: {problem}")
+    if not usable:
+        raise SystemExit("error: none of the planners " + ", ".join(planners) + " is available")
+    return usable
 
 
-def _finish(results: list[RunResult], out: Path, plots: bool, worlds: dict[str, Any]) -> int:
+def _parse_grid(items: Sequence[str]) -> list[dict[str, Any]]:
+    """``key=v1,v2`` items -> the cartesian product as parameter dicts ([{}] without items)."""
+    axes = []
+    for item in items:
+        if "=" not in item:
+            raise SystemExit(f"error: --grid needs key=v1,v2,..., got '{item}'")
+        key, values = item.split("=", 1)
+        parsed = []
+        for text in values.split(","):
+            try:
+                parsed.append(json.loads(text))
+            except json.JSONDecodeError:
+                parsed.append(text)
+        axes.append([(key, v) for v in parsed])
+    return [dict(combo) for combo in itertools.product(*axes)] if axes else [{}]
+
+
+def _run_jobs(args: argparse.Namespace, jobs: list[Job], description: str) -> tuple[list[RunResult], float]:
+    """Run the jobs on the backend the arguments name; returns the results and the wall time."""
+    try:
+        backend = make_backend(args.backend, args.workers, args.run_timeout or None, args.ray)
+    except ValueError as exc:
+        raise SystemExit(f"error: {exc}") from None
+    start = time.monotonic()
+    try:
+        results = backend.run(jobs, SweepProgress(enabled=not args.quiet, description=description))
+    except RayUnavailable as exc:
+        raise SystemExit(f"error: {exc}") from None
+    return results, time.monotonic() - start
+
+
+def _finish(
+    results: list[RunResult], out: Path, plots: bool, worlds: dict[str, Any], extra: dict[str, Any] | None = None
+) -> int:
     rows = [run_metrics(r) for r in results]
     aggregates = aggregate(rows)
-    paths = write_summary(aggregates, rows, out)
+    paths = write_summary(aggregates, rows, out, extra)
     if plots:
         for scenario in sorted({r.scenario for r in results}):
             runs = [r for r in results if r.scenario == scenario and r.trace is not None]
-            if not runs or scenario not in worlds:
-                continue
-            plot_trajectories(worlds[scenario], runs, out / f"{scenario}_trajectories.png", title=scenario)
-            by_planner = {}
-            for r in runs:
-                by_planner.setdefault(r.planner, r)
-            plot_timeseries(list(by_planner.values()), out / f"{scenario}_timeseries.png", title=f"{scenario}, first run per planner")
+            if runs and scenario in worlds:
+                plot_scenario_figures(worlds[scenario], runs, out, scenario)
     print(markdown_table(aggregates))
     failures = [r for r in results if r.outcome == "failure"]
     if failures:
@@ -91,29 +148,68 @@ def _finish(results: list[RunResult], out: Path, plots: bool, worlds: dict[str, 
     return 0
 
 
-def cmd_run(args: argparse.Namespace) -> int:
-    """Run scenarios x planners x seeds."""
-    params = _parse_params(args.planner_param)
-    _check_planners(args.planner, params)
+def _scenario_worlds(names: Sequence[str]) -> dict[str, Any]:
+    worlds = {}
+    for name in names:
+        try:
+            scenario = load_scenario(name)
+        except ValueError as exc:
+            raise SystemExit(f"error: {exc}") from None
+        worlds[scenario.name] = scenario.world
+    return worlds
+
+
+def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     overrides: dict[str, Any] = {"replan_period": args.replan_period} if args.replan_period else {}
     if args.planner_rate:
         overrides["planner_rate"] = args.planner_rate
     if args.physics_rate:
         overrides["physics_rate"] = args.physics_rate
-    worlds = {}
-    for name in args.scenario:
-        try:
-            worlds[load_scenario(name).name] = load_scenario(name).world
-        except ValueError as exc:
-            raise SystemExit(f"error: {exc}") from None
-    jobs = [
-        Job(s, p, args.seed_offset + k, params, overrides)
-        for s in args.scenario
-        for p in args.planner
+    return overrides
+
+
+def _scenario_jobs(args: argparse.Namespace, scenarios: Sequence[str], planners: Sequence[str]) -> list[Job]:
+    params = _parse_params(args.planner_param)
+    overrides = _overrides(args)
+    return [
+        Job(s, p, args.seed_offset + k, {**params, **grid}, overrides)
+        for s in scenarios
+        for p in planners
+        for grid in _parse_grid(args.grid)
         for k in range(args.seeds)
     ]
-    results = BatchRunner().run_all(jobs, progress=not args.quiet)
-    return _finish(results, Path(args.out), not args.no_plots, worlds)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    """Run scenarios x planners x seeds (x parameter grid)."""
+    planners = _check_planners(args.planner, _parse_params(args.planner_param), args.skip_unavailable)
+    worlds = _scenario_worlds(args.scenario)
+    jobs = _scenario_jobs(args, args.scenario, planners)
+    results, elapsed = _run_jobs(args, jobs, "runs")
+    print(f"{len(jobs)} runs in {elapsed:.1f} s wall time")
+    return _finish(results, Path(args.out), not args.no_plots, worlds, {"wall_time_s": elapsed})
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    """The paper's experiment: C1-C4 x planners (default dwa, sac, hybrid) x seeds, its table with
+    the paper's numbers beside ours, the hybrid relative to SAC and DWA, and the figures.
+    Planners that are not available are reported and skipped."""
+    requested = args.planner or list(PAPER_PLANNERS)
+    planners = _check_planners(requested, _parse_params(args.planner_param), skip_unavailable=True)
+    scenarios = args.scenario or list(BUILT_IN)
+    worlds = _scenario_worlds(scenarios)
+    jobs = _scenario_jobs(args, scenarios, planners)
+    results, elapsed = _run_jobs(args, jobs, "C1-C4" if list(scenarios) == list(BUILT_IN) else "runs")
+    print(
+        f"{len(jobs)} runs ({len(scenarios)} scenarios x {len(planners)} planners x {args.seeds} seeds) "
+        f"in {elapsed:.1f} s wall time"
+    )
+    skipped = [p for p in requested if p not in planners]
+    extra = {"wall_time_s": elapsed, "planners_requested": requested, "planners_skipped": skipped}
+    code = _finish(results, Path(args.out), not args.no_plots, worlds, extra)
+    if skipped:
+        print("skipped (not available): " + ", ".join(skipped), file=sys.stderr)
+    return code
 
 
 def cmd_baseline(args: argparse.Namespace) -> int:
@@ -126,22 +222,38 @@ def cmd_baseline(args: argparse.Namespace) -> int:
         count = args.seeds if args.seeds else PAPER_SEEDS[name]
         jobs += [Job(name, args.planner, k) for k in range(count)]
     _check_planners([args.planner], {})
-    results = BatchRunner().run_all(jobs, progress=not args.quiet, description="C1-C4")
+    results, _ = _run_jobs(args, jobs, "C1-C4")
     return _finish(results, Path(args.out), True, worlds)
 
 
 def cmd_barn(args: argparse.Namespace) -> int:
-    """BARN worlds x trials with one or more planners."""
+    """BARN worlds x trials with one or more planners, optionally with people walking through."""
     params = _parse_params(args.planner_param)
-    _check_planners(args.planner, params)
+    planners = _check_planners(args.planner, params, args.skip_unavailable)
     worlds = _parse_worlds(args.worlds)
+    if args.people < 0:
+        raise SystemExit(f"error: --people must be >= 0, got {args.people}")
     overrides = {"known_map": True, "replan_period": None} if args.known_map else {}
-    jobs = [Job(f"barn:{w}", p, t, params, overrides) for p in args.planner for w in worlds for t in range(args.trials)]
-    results = BatchRunner().run_all(jobs, progress=not args.quiet, description="BARN")
-    for r in results:
-        r.scenario = "BARN"
-    plot_worlds = {"BARN": barn_world(worlds[0])} if len(worlds) == 1 else {}
-    return _finish(results, Path(args.out), not args.no_plots and bool(plot_worlds), plot_worlds)
+    variants = [args.people] if args.people == 0 or not args.with_static else [0, args.people]
+    jobs = [
+        Job(barn_scenario(w, people), p, t, params, overrides)
+        for people in variants
+        for p in planners
+        for w in worlds
+        for t in range(args.trials)
+    ]
+    results, elapsed = _run_jobs(args, jobs, "BARN")
+    for job, r in zip(jobs, results, strict=True):
+        _, people = parse_barn_scenario(job.scenario)
+        r.scenario = barn_variant(people)
+    out = Path(args.out)
+    paths = write_barn_report(results, out)
+    print(paths["markdown"].read_text())
+    print(f"{len(jobs)} runs in {elapsed:.1f} s wall time")
+    plot_worlds = {}
+    if len(worlds) == 1:
+        plot_worlds = {name: barn_world(worlds[0]) for name in {r.scenario for r in results}}
+    return _finish(results, out, not args.no_plots and bool(plot_worlds), plot_worlds, {"wall_time_s": elapsed})
 
 
 def cmd_export_map(args: argparse.Namespace) -> int:
@@ -166,23 +278,56 @@ def cmd_list(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_backend_args(parser: argparse.ArgumentParser) -> None:
+    group = parser.add_argument_group("where the runs go")
+    group.add_argument("--backend", choices=BACKENDS, default="local", help="local worker processes (default), serial, or ray")
+    group.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core); CPUs of a local Ray")
+    group.add_argument(
+        "--ray", "--address", dest="ray", default=None, metavar="ADDRESS",
+        help="run on the Ray cluster at ADDRESS (auto, host:6379, ray://host:10001); implies --backend ray",
+    )
+    group.add_argument(
+        "--run-timeout", type=float, default=DEFAULT_RUN_TIMEOUT,
+        help=f"wall-clock limit of one run in s (default {DEFAULT_RUN_TIMEOUT:g}; 0: none); a run past it is recorded as failed",
+    )
+
+
+def _add_scenario_args(parser: argparse.ArgumentParser, scenario_required: bool) -> None:
+    parser.add_argument(
+        "--scenario", action="append", required=scenario_required, default=None,
+        help="C1..C4 or a scenario file (repeatable)" + ("" if scenario_required else "; default C1-C4"),
+    )
+    parser.add_argument("--planner-param", action="append", default=[], help="key=value passed to the planner")
+    parser.add_argument("--grid", action="append", default=[], help="key=v1,v2,...: run every combination (repeatable)")
+    parser.add_argument("--seeds", type=int, default=10, help="runs per scenario and planner")
+    parser.add_argument("--seed-offset", type=int, default=0, help="first seed")
+    parser.add_argument("--replan-period", type=float, default=None, help="replan the global path every so many s")
+    parser.add_argument("--planner-rate", type=float, default=None, help="planner cycles per second (default 5)")
+    parser.add_argument("--physics-rate", type=float, default=None, help="physics steps per second (default 50)")
+    parser.add_argument("--no-plots", action="store_true")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_backend_args(parser)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Argument parser of ``nav_sim``."""
     parser = argparse.ArgumentParser(prog="nav_sim", description="2-D navigation simulator for local planners")
     sub = parser.add_subparsers(dest="command", required=True)
 
+    ev = sub.add_parser("evaluate", help="the paper's table: C1-C4 x dwa, sac, hybrid x 10 seeds, figures")
+    ev.add_argument(
+        "--planner", action="append", default=None,
+        help="planner (repeatable; default: " + " ".join(PAPER_PLANNERS) + "); unavailable ones are reported and skipped",
+    )
+    ev.add_argument("--out", default="results/evaluation", help="output folder (default results/evaluation)")
+    _add_scenario_args(ev, scenario_required=False)
+    ev.set_defaults(func=cmd_evaluate)
+
     run = sub.add_parser("run", help="run scenarios with planners for N seeds")
-    run.add_argument("--scenario", action="append", required=True, help="C1..C4 or a scenario file (repeatable)")
     run.add_argument("--planner", action="append", required=True, help="planner name or module:attribute (repeatable)")
-    run.add_argument("--planner-param", action="append", default=[], help="key=value passed to the planner")
-    run.add_argument("--seeds", type=int, default=10, help="runs per scenario and planner")
-    run.add_argument("--seed-offset", type=int, default=0, help="first seed")
-    run.add_argument("--replan-period", type=float, default=None, help="replan the global path every so many s")
-    run.add_argument("--planner-rate", type=float, default=None, help="planner cycles per second (default 5)")
-    run.add_argument("--physics-rate", type=float, default=None, help="physics steps per second (default 50)")
     run.add_argument("--out", required=True, help="output folder")
-    run.add_argument("--no-plots", action="store_true")
-    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--skip-unavailable", action="store_true", help="report and skip planners that cannot be created")
+    _add_scenario_args(run, scenario_required=True)
     run.set_defaults(func=cmd_run)
 
     base = sub.add_parser("baseline", help="C1-C4 table and plots for the pure-pursuit baseline")
@@ -190,20 +335,25 @@ def build_parser() -> argparse.ArgumentParser:
     base.add_argument("--planner", default="pure_pursuit")
     base.add_argument("--seeds", type=int, default=0, help="runs per scenario (default: the paper's 10/10/10/3)")
     base.add_argument("--quiet", action="store_true")
+    _add_backend_args(base)
     base.set_defaults(func=cmd_baseline)
 
-    barn = sub.add_parser("barn", help="BARN benchmark worlds")
-    barn.add_argument("--planner", action="append", required=True)
-    barn.add_argument("--planner-param", action="append", default=[])
+    barn = sub.add_parser("barn", help="BARN worlds with the challenge's start, goal, time limit and score")
+    barn.add_argument("--planner", action="append", required=True, help="planner (repeatable)")
+    barn.add_argument("--planner-param", action="append", default=[], help="key=value passed to the planner")
     barn.add_argument("--worlds", default=f"0-{NUM_WORLDS - 1}", help="e.g. 0-299 or 3,7,10-20")
-    barn.add_argument("--trials", type=int, default=1)
+    barn.add_argument("--trials", type=int, default=1, help="trials (seeds 0..N-1) per world")
+    barn.add_argument("--people", type=int, default=0, help="people walking across the route in each world (seeded per trial)")
+    barn.add_argument("--with-static", action="store_true", help="with --people: also run every world without people")
     barn.add_argument(
         "--known-map", action="store_true",
         help="give the robot the world's map (the challenge does not: by default the costmaps learn from the laser)",
     )
-    barn.add_argument("--out", required=True)
+    barn.add_argument("--out", required=True, help="output folder")
     barn.add_argument("--no-plots", action="store_true")
-    barn.add_argument("--quiet", action="store_true")
+    barn.add_argument("--quiet", action="store_true", help="no progress bar")
+    barn.add_argument("--skip-unavailable", action="store_true", help="report and skip planners that cannot be created")
+    _add_backend_args(barn)
     barn.set_defaults(func=cmd_barn)
 
     exp = sub.add_parser("export-map", help="write a world as map_server YAML + PGM")

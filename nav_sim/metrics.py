@@ -12,6 +12,7 @@ Definitions (all from the recorded trace):
 * jerk: mean |d^2 v / dt^2| of the measured linear velocity over planner cycles (m/s^3).
 * mode fractions: share of planner cycles in which each mode drove.
 * compute_ms_mean / compute_ms_max: planner wall time per cycle.
+* wall_s / cpu_s: wall-clock and CPU time of the whole run (simulator and planner), s.
 """
 
 from __future__ import annotations
@@ -97,7 +98,7 @@ def run_metrics(result: RunResult) -> dict[str, Any]:
         m["collision_x"] = result.collision["contact_x"]
         m["collision_y"] = result.collision["contact_y"]
         m["collision_with"] = result.collision.get("agent", result.collision["kind"])
-    for key in ("swapped", "world", "optimal_time", "score"):
+    for key in ("swapped", "world", "people", "optimal_time", "traversal_time", "score", "wall_s", "cpu_s"):
         if key in result.meta:
             m[key] = result.meta[key]
     return m
@@ -113,7 +114,9 @@ def mean_std(values: list[float]) -> tuple[float, float]:
     return float(arr.mean()), float(arr.std(ddof=1))
 
 
-AGGREGATED = ("time", "distance", "speed", "min_clearance", "accel_v", "accel_w", "jerk", "compute_ms_mean")
+AGGREGATED = (
+    "time", "distance", "speed", "min_clearance", "accel_v", "accel_w", "jerk", "compute_ms_mean", "compute_ms_max",
+)
 
 
 def aggregate(rows: list[dict[str, Any]]) -> dict[str, dict[str, dict[str, Any]]]:

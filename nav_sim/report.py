@@ -1,4 +1,4 @@
-"""Result tables in the paper's layout (Markdown, CSV, JSON) and the per-run CSV."""
+"""Result files: the paper's table (Markdown, CSV, JSON) and the per-run CSV."""
 
 from __future__ import annotations
 
@@ -8,68 +8,58 @@ import math
 from pathlib import Path
 from typing import Any
 
-#: Rows of the summary table: (label, aggregate key, kind). "stat" cells are mean +- std.
-TABLE_ROWS = (
-    ("Time (s)", "time", "stat"),
-    ("Distance (m)", "distance", "stat"),
-    ("Speed (m/s)", "speed", "stat"),
-    ("Collision (%)", "collision_pct", "pct"),
-    ("Success (%)", "success_pct", "pct"),
-    ("Timeout (%)", "timeout_pct", "pct"),
-    ("Failures", "failures", "count"),
-    ("Runs", "runs", "count"),
-    ("Min clearance (m)", "min_clearance", "stat"),
-    ("Mean abs dv/dt (m/s^2)", "accel_v", "stat"),
-    ("Mean abs dw/dt (rad/s^2)", "accel_w", "stat"),
-    ("Mean abs jerk (m/s^3)", "jerk", "stat"),
-    ("Planner compute (ms/cycle)", "compute_ms_mean", "stat"),
+from nav_sim.paper_table import (
+    EXTRA_ROWS,
+    PAPER_PLANNERS,
+    PAPER_ROWS,
+    PAPER_TABLE,
+    base_planner,
+    columns,
+    paper_markdown,
+    paper_value,
+    relative_differences,
+    relative_markdown,
 )
+
+#: Rows of the summary table and CSV: the paper's four, then the others (label, key, kind).
+TABLE_ROWS = PAPER_ROWS + EXTRA_ROWS
 
 RUN_COLUMNS = (
     "scenario", "planner", "seed", "outcome", "time", "distance", "speed", "min_clearance",
     "accel_v", "accel_w", "jerk", "compute_ms_mean", "compute_ms_max", "modes", "swapped",
-    "collision_t", "collision_x", "collision_y", "collision_with", "world", "optimal_time", "score", "message",
+    "collision_t", "collision_x", "collision_y", "collision_with", "world", "people", "optimal_time", "traversal_time",
+    "score", "wall_s", "cpu_s", "message",
 )
 
 
-def _columns(aggregates: dict[str, dict[str, dict[str, Any]]]) -> list[tuple[str, str]]:
-    return [(s, p) for s in sorted(aggregates) for p in sorted(aggregates[s])]
-
-
-def _fmt(value: float, digits: int = 2) -> str:
-    return "n/a" if value is None or (isinstance(value, float) and math.isnan(value)) else f"{value:.{digits}f}"
-
-
-def _cell(entry: dict[str, Any], key: str, kind: str) -> str:
-    value = entry.get(key)
-    if kind == "stat":
-        return f"{_fmt(value['mean'])} ± {_fmt(value['std'])}"
-    if kind == "pct":
-        return f"{value:.0f}%"
-    return str(value)
-
-
 def markdown_table(aggregates: dict[str, dict[str, dict[str, Any]]]) -> str:
-    """The paper's table: one column per scenario x planner; Time, Distance, Speed, Collision first."""
-    cols = _columns(aggregates)
-    header = "| | " + " | ".join(f"{s} {p}" for s, p in cols) + " |"
-    sep = "|---|" + "|".join("---:" for _ in cols) + "|"
-    lines = [header, sep]
-    for label, key, kind in TABLE_ROWS:
-        cells = [_cell(aggregates[s][p], key, kind) for s, p in cols]
-        lines.append(f"| {label} | " + " | ".join(cells) + " |")
-    modes = sorted({m for s, p in cols for m in aggregates[s][p].get("modes", {})})
-    for mode in modes:
-        cells = [f"{100 * aggregates[s][p].get('modes', {}).get(mode, 0.0):.0f}%" for s, p in cols]
-        lines.append(f"| Cycles in mode {mode} | " + " | ".join(cells) + " |")
-    if any("score" in aggregates[s][p] for s, p in cols):
-        cells = [_fmt(aggregates[s][p].get("score", {}).get("mean", math.nan), 3) for s, p in cols]
-        lines.append("| BARN score | " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+    """The paper's table: one column per scenario x planner; Time, Distance, Speed, Collision first
+    (each with the paper's number beneath where it has one), then the other metrics."""
+    return paper_markdown(aggregates)
 
 
-def write_summary(aggregates: dict[str, dict[str, dict[str, Any]]], rows: list[dict[str, Any]], out_dir: Path) -> dict[str, Path]:
-    """Write summary.md, summary.csv, summary.json and runs.csv into ``out_dir``; returns their paths."""
+def summary_markdown(aggregates: dict[str, dict[str, dict[str, Any]]], relative: dict[str, Any] | None = None) -> str:
+    """summary.md: the table, then (when given) the hybrid's time and distance relative to the baselines."""
+    text = "## Results\n\n" + markdown_table(aggregates)
+    if relative is not None:
+        text += "\n## Hybrid relative to SAC and DWA (mean time and distance; negative: less)\n\n"
+        text += relative_markdown(relative)
+    return text
+
+
+def write_summary(
+    aggregates: dict[str, dict[str, dict[str, Any]]],
+    rows: list[dict[str, Any]],
+    out_dir: Path,
+    extra: dict[str, Any] | None = None,
+) -> dict[str, Path]:
+    """Write summary.md, summary.csv, summary.json and runs.csv into ``out_dir``; returns their paths.
+
+    When the runs include any of the paper's planners (dwa, sac, hybrid), summary.md and
+    summary.json also hold the hybrid's time and distance relative to SAC and DWA
+    (:func:`nav_sim.paper_table.relative_differences`), summary.csv the paper's numbers.
+    ``extra`` entries are added to summary.json.
+    """
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = {
         "markdown": out_dir / "summary.md",
@@ -77,8 +67,10 @@ def write_summary(aggregates: dict[str, dict[str, dict[str, Any]]], rows: list[d
         "json": out_dir / "summary.json",
         "runs": out_dir / "runs.csv",
     }
-    paths["markdown"].write_text(markdown_table(aggregates))
-    cols = _columns(aggregates)
+    cols = columns(aggregates)
+    with_paper = any(base_planner(p) in PAPER_PLANNERS for _, p in cols)
+    relative = relative_differences(aggregates) if with_paper else None
+    paths["markdown"].write_text(summary_markdown(aggregates, relative))
     with paths["csv"].open("w", newline="") as fh:
         writer = csv.writer(fh)
         header = ["metric"]
@@ -91,8 +83,23 @@ def write_summary(aggregates: dict[str, dict[str, dict[str, Any]]], rows: list[d
                 value = aggregates[s][p][key]
                 row += [value["mean"], value["std"]] if kind == "stat" else [value, ""]
             writer.writerow(row)
-    doc = _clean({"aggregates": aggregates, "runs": rows})
-    paths["json"].write_text(json.dumps(doc, indent=1, allow_nan=False))
+            if with_paper and (label, key, kind) in PAPER_ROWS:
+                paper_row: list[Any] = [f"{label}, paper"]
+                for s, p in cols:
+                    value = paper_value(s, p, key)
+                    paper_row += ["" if value is None else value, ""]
+                writer.writerow(paper_row)
+        for mode in sorted({m for s, p in cols for m in aggregates[s][p].get("modes", {})}):
+            writer.writerow(
+                [f"Cycles in mode {mode} (%)"]
+                + [v for s, p in cols for v in (100.0 * aggregates[s][p].get("modes", {}).get(mode, 0.0), "")]
+            )
+    doc: dict[str, Any] = {"aggregates": aggregates, "runs": rows}
+    if relative is not None:
+        doc["relative"] = relative
+        doc["paper"] = PAPER_TABLE
+    doc.update(extra or {})
+    paths["json"].write_text(json.dumps(_clean(doc), indent=1, allow_nan=False))
     with paths["runs"].open("w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=list(RUN_COLUMNS), extrasaction="ignore")
         writer.writeheader()

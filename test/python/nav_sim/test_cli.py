@@ -19,7 +19,7 @@ def test_run_writes_tables_and_plots(tmp_path, capsys):
 def test_baseline_covers_c1_to_c4(tmp_path):
     out = tmp_path / "baseline"
     assert main(["baseline", "--out", str(out), "--seeds", "1", "--quiet"]) == 0
-    header = (out / "summary.md").read_text().splitlines()[0]
+    header = next(line for line in (out / "summary.md").read_text().splitlines() if line.startswith("| |"))
     assert header == "| | C1 pure_pursuit | C2 pure_pursuit | C3 pure_pursuit | C4 pure_pursuit |"
     assert all((out / f"C{k}_trajectories.png").exists() for k in range(1, 5))
 
