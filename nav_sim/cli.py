@@ -8,6 +8,7 @@ Examples::
     python -m nav_sim baseline --out results/baseline
     python -m nav_sim barn --planner dwa --worlds 0-299 --people 2 --with-static --out results/barn
     python -m nav_sim export-map --scenario C1 --out maps/
+    python -m nav_sim export-bag --scenario C3 --planner dwa --seed 0 --out c3_dwa.bag
 
 Batch commands run on local worker processes (``--workers``, default one per core), in this
 process (``--backend serial``) or on a Ray cluster (``--ray ADDRESS``); a run that hangs past
@@ -268,6 +269,18 @@ def cmd_export_map(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_export_bag(args: argparse.Namespace) -> int:
+    """Run one scenario, planner and seed and write it as a ROS 1 bag (nav_sim.bag_export)."""
+    from nav_sim.bag_export import record_job_bag
+
+    params = _parse_params(args.planner_param)
+    _check_planners([args.planner], params)
+    scenario = args.scenario if not args.people else barn_scenario(int(args.scenario.split(":", 1)[1]), args.people)
+    result, path = record_job_bag(Job(scenario, args.planner, args.seed, params), args.out)
+    print(f"{result.scenario} {result.planner} seed {result.seed}: {result.outcome} at {result.time:.2f} s -> {path}")
+    return 0 if result.outcome != "failure" else 1
+
+
 def cmd_list(args: argparse.Namespace) -> int:
     """List scenarios and planners."""
     for name in BUILT_IN:
@@ -360,6 +373,15 @@ def build_parser() -> argparse.ArgumentParser:
     exp.add_argument("--scenario", required=True, help="C1..C4, a scenario file or barn:<i>")
     exp.add_argument("--out", required=True)
     exp.set_defaults(func=cmd_export_map)
+
+    bag = sub.add_parser("export-bag", help="run one scenario / planner / seed and write it as a ROS 1 bag")
+    bag.add_argument("--scenario", required=True, help="C1..C4, a scenario file or barn:<i>")
+    bag.add_argument("--planner", required=True, help="planner name or module:attribute")
+    bag.add_argument("--planner-param", action="append", default=[], help="key=value passed to the planner")
+    bag.add_argument("--seed", type=int, default=0)
+    bag.add_argument("--people", type=int, default=0, help="people walking through (BARN worlds only)")
+    bag.add_argument("--out", required=True, help="bag file to write")
+    bag.set_defaults(func=cmd_export_bag)
 
     lst = sub.add_parser("list", help="list scenarios and planners")
     lst.set_defaults(func=cmd_list)

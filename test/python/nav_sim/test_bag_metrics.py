@@ -111,3 +111,12 @@ def test_command_line_writes_tables_and_figures(bags, tmp_path, capsys):
     assert "| Time (s) |" in capsys.readouterr().out
     assert main([str(tmp_path / "missing.bag"), "--out", str(out)]) == 2
     assert "no such bag file" in capsys.readouterr().err
+
+
+def test_export_bag_command_writes_a_bag_the_analysis_reads(tmp_path, capsys):
+    from nav_sim.cli import main as nav_sim_main
+
+    bag = tmp_path / "c4.bag"
+    assert nav_sim_main(["export-bag", "--scenario", "C4", "--planner", "pure_pursuit", "--seed", "0", "--out", str(bag)]) == 0
+    assert "C4 pure_pursuit seed 0: success" in capsys.readouterr().out
+    assert analyse_bag(bag).result.outcome == "success"
