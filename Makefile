@@ -1,9 +1,10 @@
 # hybrid_local_planner: the two commands of the README, and a few more.
 #   make test    set up from nothing (idempotent) and run every test
 #   make run     the main job: the paper's table, C1-C4 x planners x 10 seeds in the simulator, + figures
+#   make reference  make run, then copy its table and the C3 figures into docs/reference/ (the README shows them)
 #   make setup   only the setup: Debian packages, venv, catkin build
 #   make bench   the benchmarks (figures, not pass/fail)
-.PHONY: test run setup bench help
+.PHONY: test run reference setup bench help
 
 SEEDS ?= 10
 RESULTS ?= results/evaluation
@@ -26,6 +27,10 @@ run: setup
 	@bash -c 'source tools/env.sh && python -m nav_sim evaluate \
 		$(foreach p,$(PLANNERS),--planner $(p)) --seeds $(SEEDS) --out $(RESULTS) \
 		$(if $(WORKERS),--workers $(WORKERS)) $(if $(RAY),--ray $(RAY))'
+
+reference: run
+	@mkdir -p docs/reference && cp $(RESULTS)/summary.md $(RESULTS)/C3_trajectories.png $(RESULTS)/C3_timeseries.png docs/reference/ \
+		&& echo "docs/reference/ refreshed from $(RESULTS)"
 
 bench: setup
 	@bash -c 'source tools/env.sh && for b in bench/bench_*.py; do echo "== $$b"; python "$$b" || exit 1; done'

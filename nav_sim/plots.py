@@ -160,7 +160,10 @@ def plot_trajectories(
                 any_people = True
                 for agent in np.unique(t.agents[:, 1]):
                     track = t.agents[t.agents[:, 1] == agent]
-                    ax.plot(track[:, 2], track[:, 3], "-", color="0.55", lw=5, alpha=0.18, solid_capstyle="round", zorder=1)
+                    ax.plot(
+                        track[:, 2], track[:, 3], "-o", color="0.55", lw=5, ms=9, mew=0, alpha=0.16,
+                        solid_capstyle="round", zorder=1,
+                    )
             xy = t.states[:, 1:3]
             segs = np.stack([xy[:-1], xy[1:]], axis=1)
             learned = learned_per_state(t)[1:]
