@@ -17,8 +17,9 @@ What each metric comes from:
   ``/cmd_vel`` instants (the planner cycles);
 * min clearance: smallest distance between the footprint and the obstacles, capped at 2 m: the
   occupied cells of the map topic (when the bag has one) at every odometry pose, and at each
-  scan's instant the pose then and the scan's returns that are not the map's walls (farther than
-  0.05 m from an occupied map cell), plus the earlier returns that lie inside the scan's blind
+  scan's instant the pose then and the scan's returns (ranges through a 7-beam median, so the
+  minimum over many scans is not the tail of the range noise) that are not the map's walls
+  (farther than 0.05 m from an occupied map cell), plus the earlier returns that lie inside the scan's blind
   zone (nearer than ``range_min`` to the sensor, where it cannot see them); 0 at the end of a
   run whose outcome is a collision. A moving obstacle is so compared only with poses it was seen
   from, at the scan rate (the simulator checks every physics step: near a minimum the two agree
@@ -45,6 +46,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from scipy.ndimage import median_filter
 
 from hlp_common.costs import LETHAL_OBSTACLE
 from hlp_common.inflation import footprint_radii
@@ -386,6 +388,9 @@ class _Scans:
         return len(self.times) > 0
 
 
+#: Beams of the median filter applied to the ranges before they count for the clearance.
+SCAN_MEDIAN_BEAMS = 7
+
 #: Returns this close (m) to an occupied map cell are that cell seen by the LiDAR (with its noise):
 #: the map, exact, stands for them in the clearance.
 MAP_RETURN_TOLERANCE = 0.05
@@ -427,7 +432,10 @@ def _scan_points(
         pose = odom_states[k, 1:4]
         sensor = _apply((pose[0], pose[1], pose[2]), np.array([[mount[0], mount[1]]]))[0]
         valid = np.isfinite(ranges) & (ranges >= msg.range_min) & (ranges <= msg.range_max)
-        r, a = ranges[valid], pose[2] + base_angles[valid]
+        # A 7-beam median takes the range noise out of the minimum over many scans.
+        smooth = median_filter(np.where(valid, ranges, np.inf), size=SCAN_MEDIAN_BEAMS, mode="wrap")
+        valid &= np.isfinite(smooth)
+        r, a = smooth[valid], pose[2] + base_angles[valid]
         new = np.column_stack([sensor[0] + r * np.cos(a), sensor[1] + r * np.sin(a)])
         if near_map is not None and len(new):
             mx, my, inside = world.world_to_map(new[:, 0], new[:, 1])

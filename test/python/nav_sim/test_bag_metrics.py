@@ -17,6 +17,7 @@ JOBS = {
     "c1_success": Job("C1", "pure_pursuit", 0),
     "c2_static_obstacle": Job("C2", "dwa", 1, {}, {"time_limit": 25.0}),
     "c3_modes": Job("C3", SWITCHING, 1, {"near": 3.0}, {"time_limit": 12.0}),
+    "c3_waits_at_the_person": Job("C3", "dwa", 0, {}, {"time_limit": 40.0}),
     "c4_person_passes": Job("C4", "pure_pursuit", 0),
     "c4_collision": Job("C4", "pure_pursuit", 1),
 }
