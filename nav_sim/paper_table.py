@@ -202,16 +202,19 @@ def relative_markdown(relative: dict[str, Any], planner: str = "hybrid") -> str:
         f"| {planner} vs | " + " | ".join(scenarios) + " | mean C1-C3 | mean, all |",
         "|---|" + "|".join("---:" for _ in scenarios) + "|---:|---:|",
     ]
-    notes = []
+    missing: dict[str, set[str]] = {}
     for base, entry in relative.items():
         for key, value in entry.items():
             ours = [_pct(value["scenarios"].get(s, math.nan)) for s in scenarios]
             lines.append(f"| {key} vs {base} | " + " | ".join(ours) + f" | {_pct(value['mean_c1_c3'])} | {_pct(value['mean'])} |")
             paper = [_pct(value["paper"].get(s, math.nan)) if s in value["paper"] else "—" for s in scenarios]
             lines.append(f"| {key} vs {base}, paper | " + " | ".join(paper) + f" | {_pct(value['paper_mean'])} | — |")
-            if value.get("missing"):
-                notes.append(f"{key} vs {base}: no runs of " + ", ".join(value["missing"]))
+            for item in value.get("missing", []):
+                scenario, name = item.split(": ", 1)
+                missing.setdefault(name, set()).add(scenario)
     text = "\n".join(lines) + "\n"
-    if notes:
-        text += "\n" + "\n".join(f"- {n}" for n in sorted(set(notes))) + "\n"
+    if missing:
+        text += "\n" + "\n".join(
+            f"- no runs of {name} in {', '.join(sorted(scenarios))}" for name, scenarios in sorted(missing.items())
+        ) + "\n"
     return text

@@ -154,6 +154,7 @@ def plot_trajectories(
             np.where(world.occupied, 0.3, 1.0), origin="lower", extent=(mx0, mx1, my0, my1),
             cmap="gray", vmin=0, vmax=1, interpolation="nearest", zorder=0,
         )
+        track_alpha = max(0.03, 0.16 / len(runs))  # overlapping runs darken the tracks
         for r in runs:
             t = r.trace
             if len(t.agents):
@@ -161,7 +162,7 @@ def plot_trajectories(
                 for agent in np.unique(t.agents[:, 1]):
                     track = t.agents[t.agents[:, 1] == agent]
                     ax.plot(
-                        track[:, 2], track[:, 3], "-o", color="0.55", lw=5, ms=9, mew=0, alpha=0.16,
+                        track[:, 2], track[:, 3], "-o", color="0.45", lw=5, ms=9, mew=0, alpha=track_alpha,
                         solid_capstyle="round", zorder=1,
                     )
             xy = t.states[:, 1:3]

@@ -45,7 +45,7 @@ def test_missing_baseline_is_named():
     agg = {"C1": {"dwa": entry(20.0, 7.0), "hybrid": entry(20.0, 8.0)}}
     rel = relative_differences(agg)
     assert rel["sac"]["time"]["missing"] == ["C1: sac"]
-    assert "no runs of C1: sac" in relative_markdown(rel)
+    assert relative_markdown(rel).splitlines()[-1] == "- no runs of sac in C1"
 
 
 def test_paper_numbers_sit_under_ours():
