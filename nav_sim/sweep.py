@@ -52,6 +52,34 @@ def run_job(job: Job) -> RunResult:
     return BatchRunner().run(job)
 
 
+class _RunTimeout(BaseException):  # not an Exception: the simulator turns those into planner errors
+    pass
+
+
+def run_job_with_alarm(job: Job, timeout: float | None) -> RunResult:
+    """Run one job; with ``timeout``, a SIGALRM after that many seconds ends a run stuck in Python
+    as a failure (where signals are available in this thread; a run stuck in native code is
+    left to the caller's hard limit)."""
+    import signal
+    import threading
+
+    if timeout is None or threading.current_thread() is not threading.main_thread() or not hasattr(signal, "SIGALRM"):
+        return run_job(job)
+
+    def expire(signum: int, frame: Any) -> None:
+        raise _RunTimeout
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, timeout)
+    try:
+        return run_job(job)
+    except _RunTimeout:
+        return failed_result(job, f"run timed out after {timeout:g} s of wall time")
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
 @dataclass
 class SweepProgress:
     """Progress reporting of a sweep.
@@ -102,8 +130,9 @@ class SerialBackend:
 
 
 def _worker_main(conn: Connection) -> None:
-    """Worker loop: receive (index, job), send (index, result); ``None`` ends it."""
+    """Worker loop: say it is ready, then receive (index, job), send (index, result); ``None`` ends it."""
     runner = BatchRunner()
+    conn.send(_READY)
     while True:
         try:
             item = conn.recv()
@@ -115,18 +144,41 @@ def _worker_main(conn: Connection) -> None:
         conn.send((index, runner.run(job)))
 
 
+#: What a worker sends once it has started and imported everything (its start-up is not a run's time).
+_READY = "ready"
+
+
 class _Worker:
     def __init__(self, ctx: Any) -> None:
         self.conn, child = ctx.Pipe()
         self.process = ctx.Process(target=_worker_main, args=(child,), daemon=True)
         self.process.start()
         child.close()
+        self.ready = False
         self.index: int | None = None
+        self.queued: tuple[int, Job] | None = None
         self.started = 0.0
 
     def give(self, index: int, job: Job) -> None:
-        self.index, self.started = index, time.monotonic()
-        self.conn.send((index, job))
+        """Hand a job over now, or as soon as the worker is ready; its clock starts then."""
+        self.index = index
+        if self.ready:
+            self.started = time.monotonic()
+            self.conn.send((index, job))
+        else:
+            self.queued = (index, job)
+
+    def became_ready(self) -> None:
+        self.ready = True
+        if self.queued is not None:
+            index, job = self.queued
+            self.queued = None
+            self.give(index, job)
+
+    @property
+    def running(self) -> bool:
+        """A job is on its way and the worker has it (its timeout clock runs)."""
+        return self.index is not None and self.ready
 
     def stop(self, kill: bool = False) -> None:
         if kill:
@@ -184,9 +236,10 @@ class LocalBackend:
             while any(w.index is not None for w in pool):
                 busy = [w for w in pool if w.index is not None]
                 wait_for = None
-                if self.timeout is not None:
+                running = [w for w in busy if w.running]
+                if self.timeout is not None and running:
                     now = time.monotonic()
-                    wait_for = max(0.0, min(w.started + self.timeout - now for w in busy))
+                    wait_for = max(0.0, min(w.started + self.timeout - now for w in running))
                 ready = wait([w.conn for w in busy] + [w.process.sentinel for w in busy], timeout=wait_for)
                 now = time.monotonic()
                 for k, worker in enumerate(pool):
@@ -195,15 +248,19 @@ class LocalBackend:
                     index, finished = worker.index, None
                     if worker.conn in ready:
                         try:
-                            _, finished = worker.conn.recv()
+                            message = worker.conn.recv()
                         except (EOFError, OSError):
-                            finished = None
+                            message = None
+                        if message == _READY:
+                            worker.became_ready()
+                            continue
+                        finished = message[1] if message is not None else None
                     if finished is None and (worker.conn in ready or worker.process.sentinel in ready):
                         worker.process.join(timeout=1.0)
                         finished = failed_result(jobs[index], _death_reason(worker.process))
                         worker.stop(kill=True)
                         pool[k] = worker = _Worker(ctx)
-                    elif finished is None and self.timeout is not None and now - worker.started >= self.timeout:
+                    elif finished is None and worker.running and self.timeout is not None and now - worker.started >= self.timeout:
                         finished = failed_result(
                             jobs[index], f"run timed out after {self.timeout:g} s of wall time; its worker was stopped"
                         )
@@ -234,9 +291,11 @@ class RayBackend:
     Args:
         address: cluster address (``auto``, ``host:6379``, ``ray://host:10001``); ``None``
             starts a local instance with ``num_cpus`` CPUs.
-        timeout: wall-clock limit (s) of one run, counted from its submission; at most as many
-            runs as the cluster has CPUs are in flight, so that is close to its start. A run past
-            it is cancelled (its worker killed) and recorded as failed.
+        timeout: wall-clock limit (s) of one run. The task itself ends a run past it (counted
+            from the task's start, so a worker's start-up does not count); a task not back
+            within ``timeout + grace`` of its submission (stuck in native code, a node lost) is
+            cancelled, its worker killed. Either way the run is recorded as failed.
+        grace: extra seconds of the hard limit (worker start-up, scheduling).
         num_cpus: CPUs of a local instance (``address`` None).
         runtime_env: Ray runtime environment (e.g. ``{"working_dir": "."}`` for a remote
             cluster whose nodes lack this package). By default the workers get this process's
@@ -252,9 +311,11 @@ class RayBackend:
         timeout: float | None = None,
         num_cpus: int | None = None,
         runtime_env: dict[str, Any] | None = None,
+        grace: float = 60.0,
     ) -> None:
         if timeout is not None and not (timeout > 0):
             raise ValueError(f"timeout must be > 0 s or None, got {timeout!r}")
+        self.grace = grace
         self.address = address
         self.timeout = timeout
         self.num_cpus = num_cpus
@@ -292,7 +353,8 @@ class RayBackend:
         jobs = list(jobs)
         progress = progress or SweepProgress()
         reporter = _Reporter(len(jobs), progress)
-        remote = ray.remote(num_cpus=1, max_retries=0)(run_job)
+        remote = ray.remote(num_cpus=1, max_retries=0)(run_job_with_alarm)
+        hard = None if self.timeout is None else self.timeout + self.grace
         capacity = max(1, int(ray.cluster_resources().get("CPU", 1)))
         results: list[RunResult | None] = [None] * len(jobs)
         pending = list(range(len(jobs)))[::-1]
@@ -301,11 +363,11 @@ class RayBackend:
             while pending or in_flight:
                 while pending and len(in_flight) < capacity:
                     i = pending.pop()
-                    in_flight[remote.remote(jobs[i])] = (i, time.monotonic())
+                    in_flight[remote.remote(jobs[i], self.timeout)] = (i, time.monotonic())
                 wait_for = None
-                if self.timeout is not None:
+                if hard is not None:
                     now = time.monotonic()
-                    wait_for = max(0.0, min(t0 + self.timeout - now for _, t0 in in_flight.values()))
+                    wait_for = max(0.0, min(t0 + hard - now for _, t0 in in_flight.values()))
                 ready, _ = ray.wait(list(in_flight), num_returns=1, timeout=wait_for)
                 for ref in ready:
                     index, _ = in_flight.pop(ref)
@@ -315,14 +377,16 @@ class RayBackend:
                         result = failed_result(jobs[index], f"Ray task failed: {_first_line(exc)}")
                     results[index] = result
                     reporter.done(jobs[index], result)
-                if self.timeout is not None:
+                if hard is not None:
                     now = time.monotonic()
                     for ref, (index, t0) in list(in_flight.items()):
-                        if now - t0 >= self.timeout:
+                        if now - t0 >= hard:
                             ray.cancel(ref, force=True)
                             del in_flight[ref]
                             result = failed_result(
-                                jobs[index], f"run timed out after {self.timeout:g} s of wall time; its Ray task was cancelled"
+                                jobs[index],
+                                f"run timed out: no answer {hard:g} s after submission (limit {self.timeout:g} s "
+                                f"+ {self.grace:g} s grace); its Ray task was cancelled",
                             )
                             results[index] = result
                             reporter.done(jobs[index], result)
