@@ -25,7 +25,8 @@ What each metric comes from:
   from, at the scan rate (the simulator checks every physics step: near a minimum the two agree
   closely);
 * mode shares from the mode topic (a ``mode`` field, as hybrid_local_planner/HybridMode, or a
-  std_msgs/String); the front-obstacle distance of Fig. 4 from the scans.
+  std_msgs/String); the front-obstacle distance of Fig. 4 from the scans; with a map, the scan
+  returns off it (people, unexpected obstacles) are Fig. 3's grey tracks.
 
 Bad input gives an error (:class:`BagError`) or a warning that names the topic and the time: a
 missing topic that a metric needs, odometry in another frame than ``odom_frame``, a scan frame
@@ -364,9 +365,15 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
     elif not mode_items:
         warnings.append(f"{topics['mode']}: no mode messages; mode shares are unknown")
     front = np.array([(t, f) for t, f in scans.fronts if t <= end + 1e-9], dtype=np.float64).reshape(-1, 2)
+    # With a map, the returns off it (people, unexpected obstacles) are drawn as the grey tracks.
+    seen = [np.zeros((0, 4))]
+    if checker is not None and scans:
+        for j, (t, pts) in enumerate(zip(scans.times, scans.off_map, strict=True)):
+            if t <= end + 1e-9 and len(pts):
+                seen.append(np.column_stack([np.full(len(pts), t), np.full(len(pts), float(j)), pts]))
     trace = RunTrace(
         states=states, cycles=cycles_arr, modes=modes, compute_ms=np.full(len(cycles_arr), math.nan),
-        infos=[{} for _ in cycles], front=front, agents=np.zeros((0, 4)), plan=plan,
+        infos=[{} for _ in cycles], front=front, agents=np.vstack(seen), plan=plan,
     )
     result = RunResult(
         scenario=name, planner=planner, seed=0, outcome=outcome, time=float(end), collision=collision,
@@ -383,6 +390,7 @@ class _Scans:
     times: np.ndarray
     points: list[np.ndarray]
     fronts: list[tuple[float, float]]
+    off_map: list[np.ndarray]
 
     def __bool__(self) -> bool:
         return len(self.times) > 0
@@ -390,6 +398,9 @@ class _Scans:
 
 #: Beams of the median filter applied to the ranges before they count for the clearance.
 SCAN_MEDIAN_BEAMS = 7
+
+#: Largest change (m) the median may make to a range; a larger one is geometry, not noise.
+SCAN_MEDIAN_MAX_SHIFT = 0.05
 
 #: Returns this close (m) to an occupied map cell are that cell seen by the LiDAR (with its noise):
 #: the map, exact, stands for them in the clearance.
@@ -406,7 +417,7 @@ def _scan_points(
         from scipy.ndimage import distance_transform_edt
 
         near_map = distance_transform_edt(~world.occupied) * world.resolution <= MAP_RETURN_TOLERANCE + world.resolution / 2
-    times, points, fronts = [], [], []
+    times, points, fronts, off_map = [], [], [], []
     memory = np.zeros((0, 2))
     offset_cache: dict[str, tuple[float, float, float]] = {}
     for item in scans:
@@ -432,24 +443,28 @@ def _scan_points(
         pose = odom_states[k, 1:4]
         sensor = _apply((pose[0], pose[1], pose[2]), np.array([[mount[0], mount[1]]]))[0]
         valid = np.isfinite(ranges) & (ranges >= msg.range_min) & (ranges <= msg.range_max)
-        # A 7-beam median takes the range noise out of the minimum over many scans.
-        smooth = median_filter(np.where(valid, ranges, np.inf), size=SCAN_MEDIAN_BEAMS, mode="wrap")
-        valid &= np.isfinite(smooth)
+        # A 7-beam median takes the range noise out of the minimum over many scans; where it moves
+        # a range by more than noise (corners, edges, next to beams without a return) the beam's
+        # own range stays.
+        median = median_filter(np.where(valid, ranges, np.inf), size=SCAN_MEDIAN_BEAMS, mode="wrap")
+        with np.errstate(invalid="ignore"):  # inf - inf where neither has a return
+            smooth = np.where(np.abs(median - ranges) <= SCAN_MEDIAN_MAX_SHIFT, median, ranges)
         r, a = smooth[valid], pose[2] + base_angles[valid]
         new = np.column_stack([sensor[0] + r * np.cos(a), sensor[1] + r * np.sin(a)])
         if near_map is not None and len(new):
             mx, my, inside = world.world_to_map(new[:, 0], new[:, 1])
-            on_map = np.zeros(len(new), dtype=bool)
+            on_map = ~inside  # the map's border stops the beams as a wall would
             on_map[inside] = near_map[my[inside], mx[inside]]
             new = new[~on_map]
         # Returns the new scan cannot see (inside its minimum range) stay known.
         if len(memory):
             memory = memory[np.hypot(memory[:, 0] - sensor[0], memory[:, 1] - sensor[1]) < msg.range_min]
         known = np.vstack([new, memory])
+        off_map.append(new)
         times.append(t)
         points.append(known)
         memory = known
-    return _Scans(np.array(times), points, fronts)
+    return _Scans(np.array(times), points, fronts, off_map)
 
 
 def _clearances(

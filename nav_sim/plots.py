@@ -73,6 +73,15 @@ def learned_intervals(trace: RunTrace) -> list[tuple[float, float]]:
     return out
 
 
+def _broken(xy: np.ndarray, max_step: float = 0.5) -> np.ndarray:
+    """A polyline with a gap (a nan row) wherever two consecutive points lie farther apart than
+    ``max_step`` (m), so separate things seen at one instant are not joined."""
+    if len(xy) < 2:
+        return xy
+    jumps = np.flatnonzero(np.hypot(*np.diff(xy, axis=0).T) > max_step) + 1
+    return np.insert(xy.astype(np.float64), jumps, np.nan, axis=0)
+
+
 def _label(planner: str) -> str:
     name = PAPER_PLANNERS.get(base_planner(planner))
     return name + planner[len(base_planner(planner)):] if name else planner
@@ -160,9 +169,9 @@ def plot_trajectories(
             if len(t.agents):
                 any_people = True
                 for agent in np.unique(t.agents[:, 1]):
-                    track = t.agents[t.agents[:, 1] == agent]
+                    track = _broken(t.agents[t.agents[:, 1] == agent][:, 2:4])
                     ax.plot(
-                        track[:, 2], track[:, 3], "-o", color="0.45", lw=5, ms=9, mew=0, alpha=track_alpha,
+                        track[:, 0], track[:, 1], "-o", color="0.45", lw=5, ms=9, mew=0, alpha=track_alpha,
                         solid_capstyle="round", zorder=1,
                     )
             xy = t.states[:, 1:3]
