@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import sys
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -63,6 +64,7 @@ def run_job_with_alarm(job: Job, timeout: float | None) -> RunResult:
     import signal
     import threading
 
+    one_compute_thread()
     if timeout is None or threading.current_thread() is not threading.main_thread() or not hasattr(signal, "SIGALRM"):
         return run_job(job)
 
@@ -129,8 +131,18 @@ class SerialBackend:
         return results
 
 
+def one_compute_thread() -> None:
+    """One compute thread in this process (OpenMP, torch): the workers share the cores, and
+    threads of several workers on the same cores only stall each other."""
+    os.environ["OMP_NUM_THREADS"] = "1"
+    torch = sys.modules.get("torch")
+    if torch is not None:
+        torch.set_num_threads(1)
+
+
 def _worker_main(conn: Connection) -> None:
     """Worker loop: say it is ready, then receive (index, job), send (index, result); ``None`` ends it."""
+    one_compute_thread()
     runner = BatchRunner()
     conn.send(_READY)
     while True:
