@@ -8,11 +8,15 @@
   <arg name="sim" default="false" doc="run the nav_sim simulator as the robot"/>
   <arg name="scenario" default="C2" doc="simulator scenario (with sim:=true)"/>
   <arg name="seed" default="0" doc="simulator seed (with sim:=true)"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated seconds per wall second (with sim:=true)"/>
+  <arg name="time_limit" default="3600.0" doc="simulated seconds after which the run ends as a timeout (with sim:=true)"/>
   <arg name="rviz" default="false" doc="start RViz with rviz/hybrid.rviz"/>
 
   <include if="$(arg sim)" file="$(find hybrid_local_planner)/launch/nav_sim_bridge.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="time_limit" value="$(arg time_limit)"/>
   </include>
   <include if="$(arg sac_service)" file="$(find hybrid_local_planner)/launch/sac_service.launch"/>
 

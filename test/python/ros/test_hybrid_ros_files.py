@@ -55,3 +55,30 @@ def test_plugins_are_exported() -> None:
     root = ET.parse(REPO_ROOT / "hybrid_local_planner_plugins.xml").getroot()
     names = {c.get("name") for c in root.iter("class")}
     assert {"hybrid_local_planner/HybridPlannerROS", "hybrid_local_planner/SACPlannerROS"} <= names
+
+
+def test_move_base_launch_loads_parameters_under_the_name_move_base_gives_the_plugin() -> None:
+    # move_base initialises the local planner with the class name after the package prefix
+    # (hybrid_local_planner/HybridPlannerROS -> HybridPlannerROS), so its parameters must live
+    # under move_base/<that name>/.
+    root = ET.parse(REPO_ROOT / "launch" / "move_base_hybrid.launch").getroot()
+    move_base = next(n for n in root.iter("node") if n.get("pkg") == "move_base")
+    params = {p.get("name"): p.get("value") for p in move_base.findall("param")}
+    assert params["base_local_planner"] == "hybrid_local_planner/$(arg planner)"
+    loads = {Path(r.get("file")).name: r.get("ns") for r in move_base.findall("rosparam")}
+    assert loads["dwa_jackal.yaml"] == "$(arg planner)"
+    assert loads["hybrid.yaml"] == "$(arg planner)/hybrid"
+    assert loads["move_base_jackal.yaml"] is None
+
+
+def test_move_base_launch_passes_only_arguments_the_bridge_launch_declares() -> None:
+    root = ET.parse(REPO_ROOT / "launch" / "move_base_hybrid.launch").getroot()
+    bridge = ET.parse(REPO_ROOT / "launch" / "nav_sim_bridge.launch").getroot()
+    declared = {a.get("name") for a in bridge.findall("arg")}
+    include = next(i for i in root.iter("include") if i.get("file").endswith("nav_sim_bridge.launch"))
+    passed = {a.get("name") for a in include.findall("arg")}
+    assert passed <= declared, passed - declared
+    # The simulator's pace and time limit are the user's to set (a loaded machine needs a slower clock).
+    assert {"scenario", "seed", "real_time_factor", "time_limit"} <= passed
+    own = {a.get("name") for a in root.findall("arg")}
+    assert passed <= own
