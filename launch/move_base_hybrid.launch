@@ -4,6 +4,7 @@
      simulator provides /map, /scan, /odom, tf and /clock. -->
 <launch>
   <arg name="planner" default="HybridPlannerROS" doc="local planner: HybridPlannerROS, SACPlannerROS or DWAPlannerROS"/>
+  <arg name="mode" default="hybrid" doc="HybridPlannerROS's mode: hybrid, dwa or sac (forced)"/>
   <arg name="sac_service" default="true" doc="start the SACPlanner service (the hybrid falls back to DWA without it)"/>
   <arg name="sim" default="false" doc="run the nav_sim simulator as the robot"/>
   <arg name="scenario" default="C2" doc="simulator scenario (with sim:=true)"/>
@@ -25,6 +26,7 @@
     <rosparam file="$(find hybrid_local_planner)/config/move_base_jackal.yaml" command="load"/>
     <rosparam file="$(find hybrid_local_planner)/config/dwa_jackal.yaml" command="load" ns="$(arg planner)"/>
     <rosparam file="$(find hybrid_local_planner)/config/hybrid.yaml" command="load" ns="$(arg planner)/hybrid"/>
+    <param if="$(eval arg('planner') == 'HybridPlannerROS')" name="$(arg planner)/hybrid/mode" value="$(arg mode)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find hybrid_local_planner)/rviz/hybrid.rviz"/>

@@ -69,6 +69,10 @@ def test_move_base_launch_loads_parameters_under_the_name_move_base_gives_the_pl
     assert loads["dwa_jackal.yaml"] == "$(arg planner)"
     assert loads["hybrid.yaml"] == "$(arg planner)/hybrid"
     assert loads["move_base_jackal.yaml"] is None
+    # The mode argument reaches only the hybrid (SACPlannerROS warns about a mode parameter).
+    mode = next(p for p in move_base.findall("param") if p.get("name") == "$(arg planner)/hybrid/mode")
+    assert mode.get("value") == "$(arg mode)"
+    assert "'HybridPlannerROS'" in mode.get("if", "")
 
 
 def test_move_base_launch_passes_only_arguments_the_bridge_launch_declares() -> None:
