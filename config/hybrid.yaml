@@ -12,6 +12,7 @@ sac_goal_rule: first_free       # first_free | first_free_after_blocked
 sac_timeout: 0.025              # s from the start of the cycle
 sac_service: /sac_planner_service/sac_command
 sac_reconnect_period: 0.5       # s between look-ups of a missing service
+sac_min_vel_x: -0.2             # m/s; SAC may back up (0: never)
 guard_rollout: false
 guard_horizon: 1.0
 guard_replacement: dwa          # dwa | stop

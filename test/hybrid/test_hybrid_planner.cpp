@@ -425,6 +425,29 @@ TEST(HybridPlannerGuard, AbsurdAnswerIsClampedAndRolloutReplacesIt) {
   EXPECT_TRUE(d.fallback);
 }
 
+TEST(HybridPlannerGuard, SacMayReverseDownToSacMinVelXEvenWhereDwaMayNot) {
+  HybridParameters p;
+  p.mode = PlannerMode::kSac;
+  Rig rig(p);
+  rig.classical->limits.min_vel_x = 0.0;  // DWA never reverses
+  rig.sac->behaviour = [](const SacRequest&, SacClock::time_point) { return okReply(-0.15, 0.2); };
+  HybridDecision d = rig.cycle(kRobot, kStill);
+  EXPECT_EQ(d.driver, Driver::kSac);
+  EXPECT_FALSE(d.sac.guard.clamped);
+  EXPECT_DOUBLE_EQ(d.command.vx, -0.15);  // default sac_min_vel_x -0.2
+
+  rig.sac->behaviour = [](const SacRequest&, SacClock::time_point) { return okReply(-0.5, 0.0); };
+  d = rig.cycle(kRobot, kStill);
+  EXPECT_TRUE(d.sac.guard.clamped);
+  EXPECT_DOUBLE_EQ(d.command.vx, -0.2);
+
+  p.sac_min_vel_x = 0.0;
+  rig.planner->setParameters(p);
+  d = rig.cycle(kRobot, kStill);
+  EXPECT_TRUE(d.sac.guard.clamped);
+  EXPECT_DOUBLE_EQ(d.command.vx, 0.0);
+}
+
 TEST(HybridPlannerWatchdog, NoProgressLetsSacDriveOnAClearPath) {
   HybridParameters p;
   p.progress_watchdog = true;

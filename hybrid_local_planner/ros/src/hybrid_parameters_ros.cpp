@@ -44,6 +44,7 @@ hybrid::HybridParameters toHybridParameters(const HybridPlannerConfig& config, s
   params.filter_threshold = config.filter_threshold;
   setChoice(params, "sac_goal_rule", config.sac_goal_rule, warnings);
   params.sac_timeout = config.sac_timeout;
+  params.sac_min_vel_x = config.sac_min_vel_x;
   params.guard_rollout = config.guard_rollout;
   params.guard_horizon = config.guard_horizon;
   setChoice(params, "guard_replacement", config.guard_replacement, warnings);

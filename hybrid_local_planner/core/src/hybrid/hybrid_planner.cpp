@@ -1,5 +1,6 @@
 #include "hybrid_local_planner/hybrid/hybrid_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
@@ -264,9 +265,10 @@ void HybridPlanner::awaitSac(const Velocity2D& velocity, const Pose2D& pose, Hyb
   options.replace_with_dwa = params_.guard_replacement == GuardReplacement::kDwa;
   const BlockingRule rule{static_cast<std::uint8_t>(params_.clearance_cost_threshold), params_.unknown_is_blocked};
   // The guard's DWA replacement is DWA's command of this cycle, which is known by now.
-  d.sac.guard = guardSacCommand(reply.linear, reply.angular, velocity, pose, costmap_, rule,
-                                classical_->velocityLimits(), classical_->controlPeriod(), options, d.dwa.valid,
-                                d.dwa.cmd);
+  VelocityLimits limits = classical_->velocityLimits();
+  limits.min_vel_x = std::min(limits.min_vel_x, params_.sac_min_vel_x);
+  d.sac.guard = guardSacCommand(reply.linear, reply.angular, velocity, pose, costmap_, rule, limits,
+                                classical_->controlPeriod(), options, d.dwa.valid, d.dwa.cmd);
 }
 
 void HybridPlanner::choose(HybridDecision& d) {

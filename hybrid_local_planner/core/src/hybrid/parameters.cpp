@@ -73,6 +73,9 @@ const std::vector<ParameterSlot>& slots() {
           "SAC goal: first free waypoint, or first free waypoint beyond the blocked stretch"),
       doubleSlot("sac_timeout", "sac", 0.001, 10.0, &P::sac_timeout,
                  "time from the start of the cycle until which the SAC answer is awaited (s)"),
+      doubleSlot("sac_min_vel_x", "guard", -2.0, 0.0, &P::sac_min_vel_x,
+                 "smallest linear speed SAC may command (m/s); negative lets SAC back up even where DWA's "
+                 "min_vel_x is 0"),
       boolSlot("guard_rollout", "guard", &P::guard_rollout,
                "simulate SAC's command over guard_horizon and replace it when it enters a blocked cell"),
       doubleSlot("guard_horizon", "guard", 0.05, 5.0, &P::guard_horizon, "horizon of the rollout check (s)"),

@@ -56,6 +56,11 @@ struct HybridParameters {
   SacGoalRule sac_goal_rule = SacGoalRule::kFirstFree;
   /// Time from the start of the cycle until which the SAC answer is awaited (s). Range [0.001, 10].
   double sac_timeout = 0.025;
+  /// Smallest linear speed SAC may command (m/s; negative: reversing). The guard holds SAC's linear speed to
+  /// [min(min_vel_x, sac_min_vel_x), max_vel_x]: DWA's min_vel_x is a bound of DWA's search (0 on most
+  /// differential drives, so DWA never reverses), while SAC was trained to back away from obstacles (the shipped
+  /// model's range starts at -0.2 m/s). 0 keeps SAC from reversing. Range [-2, 0].
+  double sac_min_vel_x = -0.2;
   /// Simulate the (clamped) SAC command over guard_horizon on the costmap and replace it when the robot centre
   /// would enter a blocked cell.
   bool guard_rollout = false;
