@@ -1,10 +1,17 @@
-"""Batch runs: many (scenario, planner, seed) jobs, each failure recorded, never fatal."""
+"""Batch runs: many (scenario, planner, seed) jobs, each failure recorded, never fatal.
+
+Jobs run one after the other, or in worker processes (``workers`` > 1): each job is independent
+and seeded, so the results are the same either way and come back in the order of the jobs.
+"""
 
 from __future__ import annotations
 
 import math
+import multiprocessing
+import os
+import sys
 import traceback
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -36,19 +43,30 @@ class Job:
 
 
 class BatchRunner:
-    """Runs jobs one after the other, caching loaded scenarios."""
+    """Runs jobs, caching loaded scenarios.
 
-    def __init__(self) -> None:
+    Args:
+        workers: number of worker processes; 1 runs the jobs in this process.
+    """
+
+    def __init__(self, workers: int = 1) -> None:
+        if workers < 1:
+            raise ValueError(f"workers must be >= 1, got {workers}")
+        self.workers = workers
         self._scenarios: dict[str, Scenario] = {}
+
+    def scenario(self, name: str) -> Scenario:
+        """The loaded scenario of a job (cached)."""
+        if name not in self._scenarios:
+            self._scenarios[name] = load_scenario(name)
+        return self._scenarios[name]
 
     def episode(self, job: Job) -> Episode:
         """Build the episode of a job (raises on bad scenario input)."""
         if job.scenario.startswith("barn:"):
             episode = barn_episode(int(job.scenario.split(":", 1)[1]), job.seed)
         else:
-            if job.scenario not in self._scenarios:
-                self._scenarios[job.scenario] = load_scenario(job.scenario)
-            episode = self._scenarios[job.scenario].episode(job.seed)
+            episode = self.scenario(job.scenario).episode(job.seed)
         if job.overrides:
             import dataclasses
 
@@ -60,7 +78,7 @@ class BatchRunner:
         try:
             episode = self.episode(job)
             sim = Simulation(episode)
-            planner = make_planner(job.planner, job.planner_params)
+            planner = make_planner(job.planner, self.planner_params(job))
             result = sim.run(planner, planner_name=_label(job))
         except Exception as exc:  # noqa: BLE001 - reported per run, the batch goes on
             detail = "".join(traceback.format_exception_only(type(exc), exc)).strip()
@@ -69,6 +87,12 @@ class BatchRunner:
             ot = result.meta["optimal_time"]
             result.meta["score"] = barn_score(result.outcome == "success", result.time, ot) if math.isfinite(ot) else 0.0
         return result
+
+    def planner_params(self, job: Job) -> dict[str, Any]:
+        """The planner's parameters: the scenario's for this planner, overridden by the job's."""
+        if job.scenario.startswith("barn:"):
+            return dict(job.planner_params)
+        return {**self.scenario(job.scenario).planner_params.get(job.planner, {}), **job.planner_params}
 
     def run_all(
         self,
@@ -80,14 +104,42 @@ class BatchRunner:
         """Run every job (with a progress bar); ``on_result`` sees each result as it comes."""
         jobs = list(jobs)
         results = []
-        bar = tqdm(jobs, desc=description, unit="run", disable=not progress, dynamic_ncols=True)
-        for job in bar:
-            result = self.run(job)
-            results.append(result)
-            bar.set_postfix_str(f"{job.scenario} seed {job.seed}: {result.outcome}")
-            if on_result:
-                on_result(result)
+        bar = tqdm(total=len(jobs), desc=description, unit="run", disable=not progress, dynamic_ncols=True)
+        with bar:
+            for job, result in zip(jobs, self._results(jobs), strict=True):
+                results.append(result)
+                bar.update(1)
+                bar.set_postfix_str(f"{job.scenario} seed {job.seed}: {result.outcome}")
+                if on_result:
+                    on_result(result)
         return results
+
+    def _results(self, jobs: list[Job]) -> Iterator[RunResult]:
+        if self.workers == 1 or len(jobs) < 2:
+            yield from map(self.run, jobs)
+            return
+        # Fresh interpreters (not forks): the planners' thread pools do not survive a fork.
+        context = multiprocessing.get_context("spawn")
+        with context.Pool(min(self.workers, len(jobs)), initializer=_start_worker) as pool:
+            yield from pool.imap(_run_in_worker, jobs)
+
+
+_WORKER_RUNNER: BatchRunner | None = None
+
+
+def _start_worker() -> None:
+    """Worker set-up: one compute thread per process (the processes share the cores)."""
+    global _WORKER_RUNNER
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    torch = sys.modules.get("torch")
+    if torch is not None:
+        torch.set_num_threads(1)
+    _WORKER_RUNNER = BatchRunner()
+
+
+def _run_in_worker(job: Job) -> RunResult:
+    assert _WORKER_RUNNER is not None
+    return _WORKER_RUNNER.run(job)
 
 
 def _label(job: Job) -> str:

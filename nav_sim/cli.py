@@ -45,6 +45,13 @@ def _parse_params(items: Sequence[str]) -> dict[str, Any]:
     return params
 
 
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
 def _parse_worlds(text: str) -> list[int]:
     worlds: list[int] = []
     for part in text.split(","):
@@ -112,7 +119,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         for p in args.planner
         for k in range(args.seeds)
     ]
-    results = BatchRunner().run_all(jobs, progress=not args.quiet)
+    results = BatchRunner(args.workers).run_all(jobs, progress=not args.quiet)
     return _finish(results, Path(args.out), not args.no_plots, worlds)
 
 
@@ -137,7 +144,7 @@ def cmd_barn(args: argparse.Namespace) -> int:
     worlds = _parse_worlds(args.worlds)
     overrides = {"known_map": True, "replan_period": None} if args.known_map else {}
     jobs = [Job(f"barn:{w}", p, t, params, overrides) for p in args.planner for w in worlds for t in range(args.trials)]
-    results = BatchRunner().run_all(jobs, progress=not args.quiet, description="BARN")
+    results = BatchRunner(args.workers).run_all(jobs, progress=not args.quiet, description="BARN")
     for r in results:
         r.scenario = "BARN"
     plot_worlds = {"BARN": barn_world(worlds[0])} if len(worlds) == 1 else {}
@@ -180,6 +187,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--replan-period", type=float, default=None, help="replan the global path every so many s")
     run.add_argument("--planner-rate", type=float, default=None, help="planner cycles per second (default 5)")
     run.add_argument("--physics-rate", type=float, default=None, help="physics steps per second (default 50)")
+    run.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
     run.add_argument("--out", required=True, help="output folder")
     run.add_argument("--no-plots", action="store_true")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -201,6 +209,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--known-map", action="store_true",
         help="give the robot the world's map (the challenge does not: by default the costmaps learn from the laser)",
     )
+    barn.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
     barn.add_argument("--out", required=True)
     barn.add_argument("--no-plots", action="store_true")
     barn.add_argument("--quiet", action="store_true")

@@ -8,7 +8,9 @@ description file, see :mod:`nav_sim.world_builder`, or a map_server YAML when
 ``agents``: each with ``name``, ``radius``, then either ``waypoints`` + ``speed`` +
 ``start_time`` or ``place_on_plan`` (fraction of the global plan's length from the start),
 plus optional ``appear_time``, ``vanish_time``, ``loop`` and ``jitter`` {start_time
-(+- s), speed (+- fraction), offset [+- dx, +- dy]}.
+(+- s), speed (+- fraction), offset [+- dx, +- dy]}. An optional ``planner_params`` maps a
+planner name to parameters that planner gets in this scenario (e.g. ``{hybrid:
+{sac_goal_rule: first_free}}``); parameters given on the command line override them.
 """
 
 from __future__ import annotations
@@ -127,6 +129,7 @@ class Scenario:
         lidar: LiDAR parameters (noise_std replaced by noise.lidar).
         costmap: local costmap parameters.
         sim: loop configuration.
+        planner_params: planner name -> parameters for that planner in this scenario.
     """
 
     name: str
@@ -142,6 +145,7 @@ class Scenario:
     lidar: LidarParams
     costmap: CostmapParams
     sim: SimConfig
+    planner_params: dict[str, dict[str, Any]] = dataclasses.field(default_factory=dict)
 
     def episode(self, seed: int) -> Episode:
         """The run of this scenario for ``seed``: swapped ends, start noise, agent jitter."""
@@ -255,9 +259,18 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         lidar=_override(LidarParams, doc.get("lidar"), path, "lidar"),
         costmap=_override(CostmapParams, doc.get("costmap"), path, "costmap"),
         sim=_override(SimConfig, doc.get("sim"), path, "sim"),
+        planner_params=_planner_params(doc.get("planner_params"), path),
     )
     validate_scenario(scenario)
     return scenario
+
+
+def _planner_params(value: Any, path: Path) -> dict[str, dict[str, Any]]:
+    if value is None:
+        return {}
+    if not isinstance(value, dict) or not all(isinstance(v, dict) for v in value.values()):
+        raise ScenarioFormatError(f"{path}: field 'planner_params' must map planner names to mappings of parameters")
+    return {str(name): {str(k): v for k, v in params.items()} for name, params in value.items()}
 
 
 def validate_scenario(scenario: Scenario) -> None:
