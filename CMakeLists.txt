@@ -69,9 +69,10 @@ add_subdirectory(hybrid_local_planner/core)
 # catkin already found Python3 (interpreter only); pybind11 then needs its development part too.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 set(DWA_CORE_PYTHON_OUTPUT_DIR "${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}" CACHE PATH
-  "Directory the dwa_core module is written to" FORCE)
+  "Directory the hlp_core module and dwa_core.py are written to" FORCE)
 add_subdirectory(hybrid_local_planner/python)
-install(TARGETS dwa_core LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
+install(TARGETS hlp_core LIBRARY DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
+install(FILES hybrid_local_planner/python/dwa_core.py DESTINATION ${CATKIN_GLOBAL_PYTHON_DESTINATION})
 
 include_directories(hybrid_local_planner/ros/include)
 # The real costmap_2d headers do not build cleanly under -Wextra: take them as system headers.
@@ -110,6 +111,7 @@ endif()
 add_library(hybrid_local_planner
   hybrid_local_planner/ros/src/dwa_planner_ros.cpp
   hybrid_local_planner/ros/src/dwa_parameters_ros.cpp
+  hybrid_local_planner/ros/src/local_planner_inputs.cpp
   hybrid_local_planner/ros/src/odometry_subscriber.cpp
   hybrid_local_planner/ros/src/ros_conversions.cpp)
 target_link_libraries(hybrid_local_planner hybrid_local_planner_core ${HLP_NAV_LIBRARIES} ${catkin_LIBRARIES})
@@ -140,6 +142,7 @@ catkin_install_python(PROGRAMS scripts/check_dwa_reference scripts/nav_sim scrip
 # ---------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(Threads REQUIRED)
 
   if(HLP_USE_COMPAT)
     catkin_add_gtest(test_compat
@@ -152,11 +155,15 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_dwa_core ${HLP_CORE_TEST_SOURCES})
   target_link_libraries(test_dwa_core hybrid_local_planner_core ${GTEST_MAIN_LIBRARIES})
 
+  file(GLOB HLP_HYBRID_TEST_SOURCES CONFIGURE_DEPENDS test/hybrid/*.cpp)
+  catkin_add_gtest(test_hybrid_core ${HLP_HYBRID_TEST_SOURCES})
+  target_link_libraries(test_hybrid_core hybrid_local_planner_core ${GTEST_MAIN_LIBRARIES} Threads::Threads)
+
   catkin_add_gtest(test_plugin_discovery test/ros/test_plugin_discovery.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_plugin_discovery hybrid_local_planner_ros ${catkin_LIBRARIES})
 
-  add_dependencies(tests hybrid_local_planner_test_plugins local_planner_harness hybrid_local_planner dwa_core)
+  add_dependencies(tests hybrid_local_planner_test_plugins local_planner_harness hybrid_local_planner hlp_core)
 
   add_rostest(test/ros/harness_unknown_plugin.test)
   add_rostest(test/ros/nav_sim_bridge.test)
