@@ -7,10 +7,11 @@ import inspect
 from typing import Any
 
 from nav_sim.planners.dwa_adapter import DwaCorePlanner, PlannerUnavailable
+from nav_sim.planners.hybrid_adapter import make_hybrid, make_sac
 from nav_sim.planners.protocol import CallablePlanner, LocalPlanner
 from nav_sim.planners.pure_pursuit import PurePursuitPlanner
 
-_BUILT_IN = {"pure_pursuit": PurePursuitPlanner, "dwa": DwaCorePlanner}
+_BUILT_IN = {"pure_pursuit": PurePursuitPlanner, "dwa": DwaCorePlanner, "hybrid": make_hybrid, "sac": make_sac}
 
 
 def available_planners() -> list[str]:
