@@ -122,7 +122,15 @@ def main(argv: list[str] | None = None) -> int:
                 jobs += [Job(scenario, planner, k, dict(params)) for k in seeds]
                 job_labels += [label] * len(seeds)
     started = time.perf_counter()
-    results = BatchRunner(args.workers).run_all(jobs, progress=sys.stderr.isatty(), description="variants")
+    done = 0
+
+    def show(result: RunResult) -> None:
+        nonlocal done
+        done += 1
+        if not sys.stderr.isatty():
+            print(f"[{done}/{len(jobs)}] {result.scenario} seed {result.seed}: {result.outcome} at {result.time:.1f} s", flush=True)
+
+    results = BatchRunner(args.workers).run_all(jobs, progress=sys.stderr.isatty(), on_result=show, description="variants")
     rows = []
     for job, label, result in zip(jobs, job_labels, results, strict=True):
         result.planner = label
