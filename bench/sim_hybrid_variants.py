@@ -5,8 +5,8 @@ Each ``--variant NAME:PLANNERS:PARAMS`` runs the comma-separated planners with t
 ``key=value`` parameters (JSON values, as ``--planner-param``) on every scenario and seed. The
 table gives per scenario, variant and planner the success, collision and timeout rates, time and
 distance (mean ± std over all runs, as the simulator's summary does), the share of cycles in which
-SAC drove, and the shares of cycles in which the SAC guard replaced SAC's command and in which the
-progress watchdog held the path as blocked. It prints figures; it is not a test.
+SAC drove, and the shares of cycles in which SAC should have driven but the guard replaced its
+command, and in which the progress watchdog held the path as blocked. It prints figures; it is not a test.
 
 Example::
 
@@ -61,12 +61,13 @@ def parse_seeds(text: str) -> list[int]:
 
 
 def cycle_shares(result: RunResult) -> dict[str, float]:
-    """Shares of a run's cycles with the SAC guard replacing the command and with the watchdog holding."""
+    """Shares of a run's cycles in which SAC should have driven but the guard replaced its command,
+    and in which the progress watchdog held the path as blocked."""
     infos = result.trace.infos if result.trace is not None else []
     if not infos:
         return {"guard": math.nan, "stuck": math.nan}
     return {
-        "guard": float(np.mean([bool(i.get("guard_replaced")) for i in infos])),
+        "guard": float(np.mean([i.get("reason") == "guard_replaced" for i in infos])),
         "stuck": float(np.mean([bool(i.get("stuck")) for i in infos])),
     }
 
