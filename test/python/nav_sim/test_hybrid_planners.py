@@ -83,6 +83,7 @@ def test_parameters_go_to_the_hybrid_the_dwa_and_the_adapter() -> None:
     assert planner.parameters["guard_rollout"] is True
     assert planner.parameters["mode"] == "hybrid"
     assert planner.parameters["sac_timeout"] == SIMULATOR_HYBRID_DEFAULTS["sac_timeout"]
+    assert len(planner.warnings) == 1 and "sac_timeout 10 s is not inside the control period" in planner.warnings[0]
     assert planner.dwa_parameters["max_vel_x"] == pytest.approx(0.4)
     assert planner.dwa_parameters["vx_samples"] == 6  # the Jackal configuration, as for 'dwa'
     assert make_planner("sac", {"sac_timeout": 0.05}).parameters == {
