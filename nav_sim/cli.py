@@ -58,6 +58,13 @@ def _parse_params(items: Sequence[str]) -> dict[str, Any]:
     return params
 
 
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
 def _parse_worlds(text: str) -> list[int]:
     worlds: list[int] = []
     for part in text.split(","):

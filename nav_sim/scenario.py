@@ -10,7 +10,9 @@ standard move_base setup, see :class:`nav_sim.costmap.CostmapParams`), and
 ``agents``: each with ``name``, ``radius``, then either ``waypoints`` + ``speed`` +
 ``start_time`` or ``place_on_plan`` (fraction of the global plan's length from the start),
 plus optional ``appear_time``, ``vanish_time``, ``loop`` and ``jitter`` {start_time
-(+- s), speed (+- fraction), offset [+- dx, +- dy]}.
+(+- s), speed (+- fraction), offset [+- dx, +- dy]}. An optional ``planner_params`` maps a
+planner name to parameters that planner gets in this scenario (e.g. ``{hybrid:
+{sac_goal_rule: first_free}}``); parameters given on the command line override them.
 """
 
 from __future__ import annotations
@@ -132,6 +134,7 @@ class Scenario:
         global_costmap: global costmap layers and parameters.
         move_base: the executive and its options.
         sim: loop configuration.
+        planner_params: planner name -> parameters for that planner in this scenario.
     """
 
     name: str
@@ -149,6 +152,7 @@ class Scenario:
     global_costmap: CostmapParams
     move_base: MoveBaseParams
     sim: SimConfig
+    planner_params: dict[str, dict[str, Any]] = dataclasses.field(default_factory=dict)
 
     def episode(self, seed: int) -> Episode:
         """The run of this scenario for ``seed``: swapped ends, start noise, agent jitter."""
@@ -266,6 +270,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         global_costmap=_override(CostmapParams, doc.get("global_costmap"), path, "global_costmap", global_costmap_params()),
         move_base=_override(MoveBaseParams, doc.get("move_base"), path, "move_base"),
         sim=_override(SimConfig, doc.get("sim"), path, "sim"),
+        planner_params=_planner_params(doc.get("planner_params"), path),
     )
     validate_scenario(scenario)
     return scenario
@@ -275,6 +280,14 @@ def _local_costmap_doc(doc: dict[str, Any], path: Path) -> Any:
     if "costmap" in doc and "local_costmap" in doc:
         raise ScenarioFormatError(f"{path}: give the local costmap as 'local_costmap' or 'costmap', not both")
     return doc.get("local_costmap", doc.get("costmap"))
+
+
+def _planner_params(value: Any, path: Path) -> dict[str, dict[str, Any]]:
+    if value is None:
+        return {}
+    if not isinstance(value, dict) or not all(isinstance(v, dict) for v in value.values()):
+        raise ScenarioFormatError(f"{path}: field 'planner_params' must map planner names to mappings of parameters")
+    return {str(name): {str(k): v for k, v in params.items()} for name, params in value.items()}
 
 
 def validate_scenario(scenario: Scenario) -> None:
