@@ -8,7 +8,7 @@ clearance_cost_threshold: 253   # inscribed
 unknown_is_blocked: false
 filter_window: 3                # n
 filter_threshold: 1.0           # tau: all of the last n verdicts blocked
-sac_goal_rule: first_free       # first_free | first_free_after_blocked
+sac_goal_rule: first_free_after_blocked  # first_free | first_free_after_blocked
 sac_timeout: 0.025              # s from the start of the cycle
 sac_service: /sac_planner_service/sac_command
 sac_reconnect_period: 0.5       # s between look-ups of a missing service
@@ -16,6 +16,6 @@ sac_min_vel_x: -0.2             # m/s; SAC may back up (0: never)
 guard_rollout: false
 guard_horizon: 1.0
 guard_replacement: dwa          # dwa | stop
-progress_watchdog: false
+progress_watchdog: true
 stuck_timeout: 5.0
 progress_distance: 0.2

@@ -108,14 +108,18 @@ TEST(HybridParametersRos, EveryFieldIsCarriedOver)
 {
   HybridPlannerConfig config = HybridPlannerConfig::__getMax__();
   config.mode = "sac";
-  config.sac_goal_rule = "first_free_after_blocked";
+  config.sac_goal_rule = "first_free";  // the default is first_free_after_blocked
   config.guard_replacement = "stop";
   config.unknown_is_blocked = config.guard_rollout = config.progress_watchdog = true;
   std::vector<std::string> warnings;
   const hybrid::HybridParameters params = toHybridParameters(config, warnings);
   EXPECT_TRUE(warnings.empty());
+  // progress_watchdog is on by default: its off value must be carried too.
+  HybridPlannerConfig watchdog_off = config;
+  watchdog_off.progress_watchdog = false;
+  EXPECT_FALSE(toHybridParameters(watchdog_off, warnings).progress_watchdog);
   EXPECT_EQ(params.mode, hybrid::PlannerMode::kSac);
-  EXPECT_EQ(params.sac_goal_rule, hybrid::SacGoalRule::kFirstFreeAfterBlocked);
+  EXPECT_EQ(params.sac_goal_rule, hybrid::SacGoalRule::kFirstFree);
   EXPECT_EQ(params.guard_replacement, hybrid::GuardReplacement::kStop);
   for (const auto& descriptor : hybrid::parameterDescriptors())
   {

@@ -88,7 +88,7 @@ def test_parameter_table_and_defaults() -> None:
     assert defaults["filter_window"] == 3
     assert defaults["filter_threshold"] == 1.0
     assert defaults["mode"] == "hybrid"
-    assert defaults["sac_goal_rule"] == "first_free"
+    assert defaults["sac_goal_rule"] == "first_free_after_blocked"
     rows = {row["name"]: row for row in hybrid.parameter_table()}
     assert set(rows) == set(defaults)
     assert rows["mode"]["choices"] == ["hybrid", "dwa", "sac"]

@@ -53,7 +53,7 @@ struct HybridParameters {
   /// The filtered path is blocked when the blocked fraction of the window reaches this (tau). Range [0.01, 1].
   double filter_threshold = 1.0;
   /// How the SAC goal is picked among the waypoints.
-  SacGoalRule sac_goal_rule = SacGoalRule::kFirstFree;
+  SacGoalRule sac_goal_rule = SacGoalRule::kFirstFreeAfterBlocked;
   /// Time from the start of the cycle until which the SAC answer is awaited (s). Range [0.001, 10].
   double sac_timeout = 0.025;
   /// Smallest linear speed SAC may command (m/s; negative: reversing). The guard holds SAC's linear speed to
@@ -69,7 +69,7 @@ struct HybridParameters {
   /// What replaces a SAC command that fails the rollout check.
   GuardReplacement guard_replacement = GuardReplacement::kDwa;
   /// Let SAC drive when DWA drives and the robot makes no progress along the plan for stuck_timeout.
-  bool progress_watchdog = false;
+  bool progress_watchdog = true;
   /// Time without progress along the plan after which the watchdog lets SAC drive (s). Range [0.5, 120].
   double stuck_timeout = 5.0;
   /// Decrease of the remaining plan length that counts as progress (m). Range [0.01, 5].
