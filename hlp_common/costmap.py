@@ -55,6 +55,7 @@ class Costmap:
 
     def contains(self, x: float, y: float) -> bool:
         """Whether the point (x, y) in the costmap frame lies on the grid."""
-        mx = math.floor((x - self.origin_x) / self.resolution)
-        my = math.floor((y - self.origin_y) / self.resolution)
-        return 0 <= mx < self.size_x and 0 <= my < self.size_y
+        # Compared as floats: a far point overflows to inf and NaN compares false, neither may raise.
+        fx = (x - self.origin_x) / self.resolution
+        fy = (y - self.origin_y) / self.resolution
+        return 0.0 <= fx < self.size_x and 0.0 <= fy < self.size_y

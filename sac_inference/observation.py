@@ -68,6 +68,8 @@ class PolarSpec:
                 raise ValueError(f"PolarSpec.{name} must be finite and > 0, got {value!r}")
         if not 0 <= self.unknown_cost <= LETHAL_OBSTACLE:
             raise ValueError(f"PolarSpec.unknown_cost must be in [0, 254], got {self.unknown_cost!r}")
+        if not self.range_bin_size > 0:
+            raise ValueError(f"PolarSpec.max_range / num_range_bins must be > 0, got {self.max_range!r} / {self.num_range_bins}")
 
     @property
     def range_bin_size(self) -> float:
@@ -140,12 +142,14 @@ def polar_cost_image(costmap: Costmap, robot_x: float, robot_y: float, robot_yaw
     world_angle = angles + robot_yaw
     x = robot_x + ranges * np.cos(world_angle)
     y = robot_y + ranges * np.sin(world_angle)
-    mx = np.floor((x - costmap.origin_x) / costmap.resolution).astype(np.int64)
-    my = np.floor((y - costmap.origin_y) / costmap.resolution).astype(np.int64)
+    with np.errstate(over="ignore", invalid="ignore"):  # far poses overflow to inf: outside the grid
+        fx = np.floor((x - costmap.origin_x) / costmap.resolution)
+        fy = np.floor((y - costmap.origin_y) / costmap.resolution)
     height, width = costmap.costs.shape
-    inside = (mx >= 0) & (mx < width) & (my >= 0) & (my < height)
-    values = np.full(mx.shape, spec.unknown_cost, dtype=np.uint8)
-    values[inside] = costmap.costs[my[inside], mx[inside]]
+    # Compare as floats and convert only cells on the grid: a cast of inf or NaN to int is undefined.
+    inside = (fx >= 0) & (fx < width) & (fy >= 0) & (fy < height)
+    values = np.full(fx.shape, spec.unknown_cost, dtype=np.uint8)
+    values[inside] = costmap.costs[fy[inside].astype(np.int64), fx[inside].astype(np.int64)]
     values[values == NO_INFORMATION] = spec.unknown_cost
     return values.max(axis=2).astype(np.float32) / np.float32(LETHAL_OBSTACLE)
 
@@ -165,7 +169,8 @@ def goal_in_robot_frame(robot_x: float, robot_y: float, robot_yaw: float, goal_x
 def goal_bin(distance: float, bearing: float, spec: PolarSpec) -> tuple[int, int]:
     """(row, column) of the goal cell; goals beyond max_range go to the last column."""
     row = (round(bearing / spec.angle_bin_size) + spec.heading_row) % spec.num_angle_bins
-    column = min(int(distance / spec.range_bin_size), spec.num_range_bins - 1)
+    last = spec.num_range_bins - 1
+    column = last if distance >= spec.max_range else min(int(distance / spec.range_bin_size), last)
     return row, column
 
 
@@ -205,6 +210,7 @@ def build_observation(
             linear / spec.linear_speed_scale,
             angular / spec.angular_speed_scale,
         ],
-        dtype=np.float32,
+        dtype=np.float64,
     )
-    return Observation(image=image, vector=np.clip(vector, -VECTOR_LIMIT, VECTOR_LIMIT))
+    # Clip before narrowing to float32, so a huge velocity saturates instead of overflowing to inf.
+    return Observation(image=image, vector=np.clip(vector, -VECTOR_LIMIT, VECTOR_LIMIT).astype(np.float32))
