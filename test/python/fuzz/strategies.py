@@ -1,0 +1,51 @@
+"""Hypothesis strategies shared by the fuzz targets: wild floats, costmaps, poses, plans."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+SPECIAL_FLOATS = (math.nan, math.inf, -math.inf, 0.0, -0.0, 1e-300, -1e-300, 1e300, -1e300, 5e-324)
+
+
+def wild_floats(typical: float = 10.0) -> st.SearchStrategy[float]:
+    """Mostly plausible values within +-typical, sometimes any float, NaN, infinity or an extreme."""
+    return st.one_of(
+        st.floats(-typical, typical, allow_nan=False),
+        st.floats(allow_nan=True, allow_infinity=True),
+        st.sampled_from(SPECIAL_FLOATS),
+    )
+
+
+def cost_grids(max_side: int = 48) -> st.SearchStrategy[np.ndarray]:
+    """uint8 [my, mx] grids of 1..max_side cells a side, costs drawn from costmap_2d's value set and beyond."""
+    shapes = st.tuples(st.integers(1, max_side), st.integers(1, max_side))
+    costs = st.one_of(st.sampled_from([0, 1, 128, 252, 253, 254, 255]), st.integers(0, 255))
+    return shapes.flatmap(lambda shape: hnp.arrays(np.uint8, shape, elements=costs))
+
+
+def resolutions() -> st.SearchStrategy[float]:
+    """Cell sizes: mostly plausible, sometimes zero, negative, tiny, huge or not finite."""
+    return st.one_of(st.floats(0.01, 0.5), wild_floats(1.0))
+
+
+def poses(typical: float = 3.0) -> st.SearchStrategy[tuple[float, float, float]]:
+    """(x, y, yaw) with wild values."""
+    return st.tuples(wild_floats(typical), wild_floats(typical), wild_floats(math.pi))
+
+
+def plans(typical: float = 3.0, max_poses: int = 40) -> st.SearchStrategy[np.ndarray]:
+    """(N, 3) plans: straight lines near the robot, or any wild poses, N may be 0."""
+    straight = st.tuples(st.floats(-typical, typical), st.floats(-typical, typical), st.floats(-math.pi, math.pi),
+                         st.floats(0.0, 2 * typical), st.integers(1, max_poses)).map(_line)
+    wild = st.integers(0, max_poses).flatmap(lambda n: hnp.arrays(np.float64, (n, 3), elements=wild_floats(typical)))
+    return st.one_of(straight, wild)
+
+
+def _line(args: tuple[float, float, float, float, int]) -> np.ndarray:
+    x, y, yaw, length, n = args
+    s = np.linspace(0.0, length, n)
+    return np.column_stack([x + s * math.cos(yaw), y + s * math.sin(yaw), np.full(n, yaw)])

@@ -1,0 +1,67 @@
+"""Fuzzing the polar observation builder: any input gives a valid observation or a ValueError."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from strategies import cost_grids, poses, resolutions, wild_floats
+
+from hlp_common.costmap import Costmap
+from sac_inference.observation import VECTOR_LIMIT, VECTOR_SIZE, PolarSpec, build_observation
+
+specs = st.builds(
+    PolarSpec,
+    num_range_bins=st.integers(1, 40),
+    num_angle_bins=st.integers(1, 64),
+    max_range=st.floats(0.05, 10.0),
+    range_subsamples=st.integers(1, 3),
+    angle_subsamples=st.integers(1, 4),
+    unknown_cost=st.integers(0, 254),
+    goal_distance_clip=st.floats(0.1, 20.0),
+)
+
+# numpy's overflow and invalid-cast warnings mean undefined values were computed: fail on them.
+pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+
+
+@given(
+    costs=cost_grids(),
+    resolution=resolutions(),
+    origin=st.tuples(wild_floats(), wild_floats()),
+    pose=poses(),
+    goal=st.tuples(wild_floats(), wild_floats()),
+    velocity=st.tuples(wild_floats(1.0), wild_floats(2.0)),
+    spec=st.one_of(st.just(PolarSpec()), specs),
+)
+def test_observation_is_valid_or_a_value_error(costs, resolution, origin, pose, goal, velocity, spec) -> None:
+    try:
+        costmap = Costmap(costs, resolution, *origin)
+        observation = build_observation(costmap, pose, goal, velocity, spec)
+    except ValueError:
+        return
+    image, vector = observation.image, observation.vector
+    assert image.shape == spec.image_shape and image.dtype == np.float32
+    assert vector.shape == (VECTOR_SIZE,) and vector.dtype == np.float32
+    assert np.isfinite(image).all() and np.isfinite(vector).all()
+    assert image.min() >= 0.0 and image.max() <= 1.0
+    assert np.abs(vector).max() <= VECTOR_LIMIT
+    assert np.count_nonzero(image[1]) == 1 and image[1].max() == 1.0
+
+
+@given(spec_kwargs=st.fixed_dictionaries({}, optional={
+    "num_range_bins": st.one_of(st.integers(-3, 50), st.floats(allow_nan=True)),
+    "num_angle_bins": st.one_of(st.integers(-3, 50), st.floats(allow_nan=True)),
+    "max_range": wild_floats(),
+    "goal_distance_clip": wild_floats(),
+    "linear_speed_scale": wild_floats(),
+    "angular_speed_scale": wild_floats(),
+    "unknown_cost": st.integers(-5, 300),
+}))
+def test_polar_spec_is_valid_or_a_value_error(spec_kwargs) -> None:
+    try:
+        spec = PolarSpec(**spec_kwargs)
+    except ValueError:
+        return
+    assert spec.range_bin_size > 0 and spec.angle_bin_size > 0

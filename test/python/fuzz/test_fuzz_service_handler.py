@@ -1,0 +1,82 @@
+"""Fuzzing the SAC service request handler: it never raises, fails only with a named problem, and
+every successful answer is a finite command."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from strategies import cost_grids, resolutions, wild_floats
+
+from sac_inference.policy import load_policy
+from sac_inference.service_handler import CommandRequest, SacCommandHandler
+
+MODEL = Path(__file__).resolve().parents[3] / "sac_inference" / "models" / "sacplanner_polar_v1.pt"
+
+# numpy's overflow and invalid-cast warnings mean undefined values were computed: fail on them.
+pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+
+
+@pytest.fixture(scope="module")
+def handler() -> SacCommandHandler:
+    return SacCommandHandler(load_policy(MODEL))
+
+
+junk = st.one_of(st.none(), st.text(max_size=5), st.lists(st.integers(), max_size=3), st.booleans(), st.binary(max_size=4))
+sizes = st.one_of(st.integers(-2, 64), st.integers(), wild_floats(64.0), junk)
+
+
+@st.composite
+def requests(draw) -> CommandRequest:
+    """Mostly a well-formed grid with wild geometry and state; sometimes any field is junk."""
+    grid = draw(cost_grids(64))
+    height, width = grid.shape
+    data = draw(st.one_of(
+        st.just(grid.tobytes()),
+        st.just(grid.ravel().tolist()),
+        st.just(grid.tobytes()[:-1]),
+        st.lists(st.integers(-300, 300), max_size=width * height + 1),
+        st.lists(wild_floats(), max_size=8),
+        junk,
+    ))
+    resolution = draw(resolutions())
+    origin = (-width * resolution / 2, -height * resolution / 2) if math.isfinite(resolution) else (0.0, 0.0)
+
+    def field(typical: float, plausible: float):
+        return draw(st.one_of(st.just(plausible), wild_floats(typical), junk))
+
+    return CommandRequest(
+        costmap_data=data,
+        costmap_width=draw(st.one_of(st.just(width), sizes)),
+        costmap_height=draw(st.one_of(st.just(height), sizes)),
+        costmap_resolution=draw(st.one_of(st.just(resolution), junk)),
+        costmap_origin_x=field(10.0, origin[0]),
+        costmap_origin_y=field(10.0, origin[1]),
+        robot_x=field(3.0, 0.0),
+        robot_y=field(3.0, 0.0),
+        robot_yaw=field(math.pi, 0.0),
+        goal_x=field(3.0, 0.5),
+        goal_y=field(3.0, 0.0),
+        current_linear_velocity=field(1.0, 0.2),
+        current_angular_velocity=field(2.0, 0.0),
+    )
+
+
+@given(request=requests())
+def test_handler_answers_every_request(handler: SacCommandHandler, request: CommandRequest) -> None:
+    reply = handler.compute(request)
+    assert math.isfinite(reply.inference_time_s) and reply.inference_time_s >= 0
+    assert reply.model_id == handler.policy.model_id
+    if reply.success:
+        assert reply.error_message == ""
+        assert math.isfinite(reply.linear_velocity) and math.isfinite(reply.angular_velocity)
+        limits = np.abs([reply.linear_velocity, reply.angular_velocity])
+        assert (limits < 10.0).all(), reply
+    else:
+        assert reply.error_message, "a failed reply must say why"
+        assert not reply.error_message.startswith("internal error"), reply.error_message
+        assert (reply.linear_velocity, reply.angular_velocity) == (0.0, 0.0)
