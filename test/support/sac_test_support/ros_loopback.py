@@ -106,6 +106,12 @@ class ServiceLoopback:
         sac_command, _, _ = service_types()
         return rospy.ServiceProxy(SERVICE_NAME, sac_command, persistent=persistent)
 
+    def node_pid(self) -> int:
+        """Process id of the service node (for memory measurements)."""
+        if len(self._processes) < 2:
+            raise RuntimeError("the service node is not running")
+        return self._processes[1].pid
+
     def node_alive(self) -> bool:
         """Whether the service node process is still running."""
         return len(self._processes) > 1 and self._processes[1].poll() is None

@@ -1,0 +1,130 @@
+"""Episode soak: many simulated episodes in one process, watching for crashes and memory growth.
+
+The episodes mix the paper's scenarios C1-C4 and BARN worlds, in a fixed order given by a seed.
+Each episode runs without its per-step trace, and nothing of it is kept but the outcome, so the
+process's resident memory after a warm-up should stay flat; growth means something leaks (in the
+simulator, the planner or a bound C++ core).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from nav_sim.barn import NUM_WORLDS
+from nav_sim.batch import BatchRunner, Job
+from nav_sim.planners.registry import make_planner
+from nav_sim.simulation import Simulation
+
+PAPER_SCENARIOS = ("C1", "C2", "C3", "C4")
+
+
+def resident_kib() -> int:
+    """Resident set size (KiB) of this process, from /proc/self/status."""
+    with open(f"/proc/{os.getpid()}/status") as status:
+        for line in status:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    raise RuntimeError("no VmRSS line in /proc/self/status")
+
+
+def soak_jobs(episodes: int, planner: str, seed: int = 0, barn_share: float = 0.5) -> list[Job]:
+    """``episodes`` jobs: BARN worlds (a ``barn_share`` of them) and C1-C4 in a shuffled order."""
+    rng = np.random.default_rng(seed)
+    jobs = []
+    for i in range(episodes):
+        if rng.random() < barn_share:
+            jobs.append(Job(f"barn:{int(rng.integers(NUM_WORLDS))}", planner, int(rng.integers(1_000_000))))
+        else:
+            jobs.append(Job(PAPER_SCENARIOS[i % len(PAPER_SCENARIOS)], planner, int(rng.integers(1_000_000))))
+    return jobs
+
+
+@dataclass
+class SoakReport:
+    """What a soak measured.
+
+    Attributes:
+        episodes: episodes run.
+        outcomes: count per outcome ("success", "collision", "timeout", "failure").
+        failures: "scenario seed: message" of every episode that ended in "failure".
+        rss_kib: (episodes done, resident KiB) samples, the first before any episode.
+        warmup: episodes before the memory baseline.
+        wall_s: wall time of the whole soak.
+    """
+
+    episodes: int = 0
+    outcomes: Counter = field(default_factory=Counter)
+    failures: list[str] = field(default_factory=list)
+    rss_kib: list[tuple[int, int]] = field(default_factory=list)
+    warmup: int = 0
+    wall_s: float = 0.0
+
+    @property
+    def baseline_kib(self) -> int:
+        """Resident memory once the warm-up episodes are done."""
+        return next(kib for done, kib in self.rss_kib if done >= self.warmup)
+
+    @property
+    def growth(self) -> float:
+        """Relative resident memory growth from the baseline to the end (0.05 = 5 %)."""
+        return self.rss_kib[-1][1] / self.baseline_kib - 1.0
+
+    def summary(self) -> str:
+        """A few lines for a terminal."""
+        outcomes = ", ".join(f"{k} {v}" for k, v in sorted(self.outcomes.items()))
+        return (
+            f"{self.episodes} episodes in {self.wall_s:.0f} s: {outcomes}\n"
+            f"RSS: start {self.rss_kib[0][1] / 1024:.1f} MiB, after {self.warmup} warm-up episodes "
+            f"{self.baseline_kib / 1024:.1f} MiB, end {self.rss_kib[-1][1] / 1024:.1f} MiB "
+            f"(growth {100 * self.growth:+.2f} %)"
+        )
+
+
+def run_soak(
+    jobs: list[Job],
+    warmup: int,
+    overrides: dict[str, Any] | None = None,
+    on_episode: Callable[[int, str, str], None] | None = None,
+) -> SoakReport:
+    """Run every job in this process, without traces, sampling resident memory after each.
+
+    Args:
+        jobs: the episodes (see soak_jobs).
+        warmup: episodes run before the memory baseline is taken (< len(jobs)).
+        overrides: SimConfig overrides for every episode (e.g. a shorter time_limit).
+        on_episode: called with (index, job label, outcome) after each episode.
+
+    An exception inside an episode (simulator or planner) is recorded as a "failure", never raised.
+    """
+    if not 0 <= warmup < len(jobs):
+        raise ValueError(f"warmup must be in [0, {len(jobs)}), got {warmup}")
+    runner = BatchRunner()
+    report = SoakReport(warmup=warmup)
+    report.rss_kib.append((0, resident_kib()))
+    started = time.monotonic()
+    for index, job in enumerate(jobs):
+        if overrides:
+            job = Job(job.scenario, job.planner, job.seed, job.planner_params, {**job.overrides, **overrides})
+        try:
+            sim = Simulation(runner.episode(job))
+            sim.record = False
+            outcome = sim.run(make_planner(job.planner, job.planner_params), planner_name=job.planner)
+            label, message = outcome.outcome, outcome.message
+        except Exception as error:  # noqa: BLE001 - a soak records every failure and goes on
+            label, message = "failure", f"{type(error).__name__}: {error}"
+        report.outcomes[label] += 1
+        if label == "failure":
+            report.failures.append(f"{job.scenario} seed {job.seed}: {message}")
+        report.episodes += 1
+        report.rss_kib.append((index + 1, resident_kib()))
+        if on_episode:
+            on_episode(index, f"{job.scenario} seed {job.seed}", label)
+    report.wall_s = time.monotonic() - started
+    return report
