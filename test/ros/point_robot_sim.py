@@ -2,7 +2,8 @@
 """A point robot for rostests: integrates cmd_vel, publishes odom + tf and a rolling raw-cost grid.
 
 Parameters (private): ~rate (Hz, 50), ~cmd_timeout (s, 0.5), ~grid_size_m (6.0), ~resolution (0.05),
-~boxes: list of [x0, y0, x1, y1] lethal boxes in odom, inflated with costmap_2d's formula.
+~boxes: list of [x0, y0, x1, y1] lethal boxes in odom, inflated with costmap_2d's formula,
+~publish_tf (true): broadcast odom -> base_link (false when test/ros/fault_relay.py broadcasts it).
 """
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ class PointRobot:
         self.grid_size = rospy.get_param("~grid_size_m", 6.0)
         self.resolution = rospy.get_param("~resolution", 0.05)
         self.boxes = rospy.get_param("~boxes", [])
+        self.publish_tf = rospy.get_param("~publish_tf", True)
         self.x, self.y, self.yaw = 0.0, 0.0, 0.0
         self.cmd = Twist()
         self.cmd_time = rospy.Time(0)
@@ -60,7 +62,8 @@ class PointRobot:
         t.child_frame_id = "base_link"
         t.transform.translation.x, t.transform.translation.y = self.x, self.y
         t.transform.rotation.z, t.transform.rotation.w = math.sin(self.yaw / 2), math.cos(self.yaw / 2)
-        self.tf.sendTransform(t)
+        if self.publish_tf:
+            self.tf.sendTransform(t)
         odom = Odometry()
         odom.header = t.header
         odom.child_frame_id = "base_link"
