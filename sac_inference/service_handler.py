@@ -84,11 +84,24 @@ class CommandReply:
 def _finite(name: str, value: Any) -> float:
     try:
         number = float(value)
-    except (TypeError, ValueError) as error:
+    except (TypeError, ValueError, OverflowError) as error:  # OverflowError: an int beyond float's range
         raise RequestError(f"{name} is not a number: {value!r}") from error
     if not math.isfinite(number):
         raise RequestError(f"{name} must be finite, got {number}")
     return number
+
+
+def _cell_count(name: str, value: Any) -> int:
+    """An integer cell count; a float must be integral (int() would truncate 2.7 or raise on inf)."""
+    if isinstance(value, bool):
+        raise RequestError(f"{name} is not an integer: {value!r}")
+    try:
+        count = int(value)
+        if count != value:
+            raise ValueError("not integral")
+    except (TypeError, ValueError, OverflowError) as error:
+        raise RequestError(f"{name} is not an integer: {value!r}") from error
+    return count
 
 
 def _cost_array(data: Any, width: int, height: int) -> np.ndarray:
@@ -111,11 +124,8 @@ def _cost_array(data: Any, width: int, height: int) -> np.ndarray:
 
 def costmap_from_request(request: Any) -> Costmap:
     """Validated costmap of a request; raises RequestError naming the first problem found."""
-    try:
-        width = int(request.costmap_width)
-        height = int(request.costmap_height)
-    except (TypeError, ValueError) as error:
-        raise RequestError(f"costmap size is not an integer: {error}") from error
+    width = _cell_count("costmap_width", request.costmap_width)
+    height = _cell_count("costmap_height", request.costmap_height)
     if width <= 0 or height <= 0:
         raise RequestError(f"costmap size must be positive, got {width} x {height}")
     resolution = _finite("costmap_resolution", request.costmap_resolution)

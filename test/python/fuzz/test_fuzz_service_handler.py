@@ -26,7 +26,8 @@ def handler() -> SacCommandHandler:
     return SacCommandHandler(load_policy(MODEL))
 
 
-junk = st.one_of(st.none(), st.text(max_size=5), st.lists(st.integers(), max_size=3), st.booleans(), st.binary(max_size=4))
+junk = st.one_of(st.none(), st.text(max_size=5), st.lists(st.integers(), max_size=3), st.booleans(), st.binary(max_size=4),
+                st.integers(), st.just(10**400))
 sizes = st.one_of(st.integers(-2, 64), st.integers(), wild_floats(64.0), junk)
 
 
