@@ -101,6 +101,8 @@ def main(argv: list[str] | None = None) -> int:
                 failures.append(f"call {i}: success={reply.success} for a {'malformed' if malformed else 'valid'} request ({reply.error_message})")
             if i + 1 == args.warmup or (i + 1) % sample_every == 0:
                 memory.append((i + 1, resident_kib(pid)))
+            if (i + 1) % max(1, args.requests // 20) == 0:
+                print(f"  {i + 1} calls, {time.monotonic() - started:.0f} s, node RSS {memory[-1][1] / 1024:.1f} MiB", flush=True)
         alive = loopback.node_alive()
     wall = time.monotonic() - started
 
