@@ -7,6 +7,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+include(cmake/HlpSanitize.cmake)
 
 set(HLP_ROS_DEPS
   roscpp rospy std_msgs geometry_msgs nav_msgs sensor_msgs
@@ -161,6 +162,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/harness_unknown_plugin.test)
   add_rostest(test/ros/nav_sim_bridge.test)
   add_rostest(test/ros/sac_service.test)
+  add_rostest(test/ros/sac_faults.test)
   if(HLP_USE_COMPAT)
     # These feed the local costmap raw-cost grids on a topic, which only the bundled
     # Costmap2DROS reads; the real one builds its grid from layer plugins.
@@ -168,5 +170,6 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/harness_bad_input.test)
     add_rostest(test/ros/dwa_drives_to_goal.test)
     add_rostest(test/ros/dwa_bad_input.test)
+    add_rostest(test/ros/dwa_faults.test)
   endif()
 endif()

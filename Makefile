@@ -3,7 +3,10 @@
 #   make run     the main job: the paper's scenarios C1-C4 in the simulator, every planner, table + plots
 #   make setup   only the setup: Debian packages, venv, catkin build
 #   make bench   the benchmarks (figures, not pass/fail)
-.PHONY: test run setup bench help
+#   make sanitize  gtests + one simulator episode under AddressSanitizer/UBSan (separate build folder)
+#   make fuzz-long the fuzz tests with the long hypothesis profile (>= 10 000 cases per target)
+#   make soak    the soaks: 100 000 SAC service requests, 1000 simulator episodes (figures + verdict)
+.PHONY: test run setup bench sanitize fuzz-long soak help
 
 SEEDS ?= 10
 RESULTS ?= results/evaluation
@@ -25,3 +28,14 @@ run: setup
 
 bench: setup
 	@bash -c 'source tools/env.sh && for b in bench/bench_*.py; do echo "== $$b"; python "$$b" || exit 1; done'
+
+sanitize: setup
+	@bash tools/run_sanitized.sh
+
+fuzz-long: setup
+	@bash -c 'source tools/env.sh && HLP_FUZZ_PROFILE=long nice -n 10 python -m pytest -q -p no:cacheprovider \
+		--hypothesis-show-statistics test/python/fuzz'
+
+soak: setup
+	@bash -c 'source tools/env.sh && nice -n 10 python bench/soak_sac_service.py --requests 100000 && \
+		nice -n 10 python bench/soak_episodes.py --episodes 1000'

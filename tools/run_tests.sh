@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set up (idempotent), then run every test: gtest and rostest through catkin, pytest directly.
+# Set up (idempotent), then run every test: gtest and rostest through catkin, pytest directly, and
+# the gtests plus one simulator episode under ASan + UBSan (tools/run_sanitized.sh).
 # Ends with one line "N passed, N failed" over all kinds; exits non-zero on any failure.
 set -uo pipefail
 
@@ -33,8 +34,14 @@ for dir in "$REPO"/test/python/*/; do
   fi
 done
 
+echo "[test] sanitizers (ASan + UBSan build of the gtests and dwa_core, one simulator episode)"
+# Its own build folder (.ws/build-sanitize); its JUnit files count in the summary, a report fails it.
+bash "$REPO/tools/run_sanitized.sh" --results "$RESULTS/hybrid_local_planner"
+sanitize_status=$?
+
 echo "[test] summary"
 extra=()
+[ "$sanitize_status" -ne 0 ] && extra+=(--extra-failure "tools/run_sanitized.sh exited with status $sanitize_status (see its output above)")
 [ "$catkin_status" -ne 0 ] && extra+=(--extra-failure "catkin run_tests exited with status $catkin_status (see .ws/run_tests.log)")
 [ "$pytest_status" -gt 1 ] && extra+=(--extra-failure "pytest exited with status $pytest_status")
 python "$REPO/tools/test_summary.py" "$RESULTS" "${extra[@]}"

@@ -10,6 +10,8 @@ if(NOT DEFINED PROJECT_IS_TOP_LEVEL)
   endif()
 endif()
 
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/HlpSanitize.cmake)
+
 # Without a build type: Release when standalone; when included, at least -O2 for this library.
 set(HLP_CORE_FORCE_O2 FALSE)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
