@@ -20,11 +20,33 @@ def wild_floats(typical: float = 10.0) -> st.SearchStrategy[float]:
     )
 
 
+COST_PALETTE = np.array([0, 1, 128, 252, 253, 254, 255], dtype=np.uint8)
+"""costmap_2d's landmark values: free, lowest, mid, near-inscribed, inscribed, lethal, unknown."""
+
+
 def cost_grids(max_side: int = 48) -> st.SearchStrategy[np.ndarray]:
-    """uint8 [my, mx] grids of 1..max_side cells a side, costs drawn from costmap_2d's value set and beyond."""
+    """uint8 [my, mx] grids of 1..max_side cells a side.
+
+    The cells come from a seeded numpy generator (drawing thousands of cells one by one through
+    hypothesis would make generation, not the target, the cost of a case): all one value, a
+    sparse or dense scatter of costmap_2d's landmark values over free space, or uniform noise.
+    """
     shapes = st.tuples(st.integers(1, max_side), st.integers(1, max_side))
-    costs = st.one_of(st.sampled_from([0, 1, 128, 252, 253, 254, 255]), st.integers(0, 255))
-    return shapes.flatmap(lambda shape: hnp.arrays(np.uint8, shape, elements=costs))
+    kinds = st.sampled_from(["constant", "sparse", "dense", "noise"])
+    return st.tuples(shapes, kinds, st.integers(0, 2**32 - 1), st.sampled_from(COST_PALETTE.tolist())).map(_grid)
+
+
+def _grid(args: tuple[tuple[int, int], str, int, int]) -> np.ndarray:
+    shape, kind, seed, value = args
+    rng = np.random.default_rng(seed)
+    if kind == "constant":
+        return np.full(shape, value, dtype=np.uint8)
+    if kind == "noise":
+        return rng.integers(0, 256, size=shape, dtype=np.uint8)
+    grid = np.zeros(shape, dtype=np.uint8)
+    mask = rng.random(shape) < (0.05 if kind == "sparse" else 0.5)
+    grid[mask] = rng.choice(COST_PALETTE, size=int(mask.sum()))
+    return grid
 
 
 def resolutions() -> st.SearchStrategy[float]:
