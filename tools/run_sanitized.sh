@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Build the gtests and the dwa_core Python module under AddressSanitizer + UndefinedBehaviorSanitizer
-# in their own build folder (.ws/build-sanitize, never the main .ws/build), run every gtest and one
-# simulator episode through the sanitized module, and fail on any sanitizer report.
+# Build the gtests and the hlp_core Python module (dwa_core, hybrid) under AddressSanitizer + UndefinedBehaviorSanitizer
+# in their own build folder ($HLP_WORKSPACE/build-sanitize, beside the workspace's main build/, outside
+# the clone like the rest of the workspace), run every gtest and one simulator episode through the
+# sanitized module, and fail on any sanitizer report.
 #
 #   bash tools/run_sanitized.sh [--results DIR]
 #
@@ -33,16 +34,17 @@ SANITIZERS="${HLP_SANITIZE:-address,undefined}"
 JOBS="${HLP_SANITIZE_JOBS:-2}"
 SCENARIO="${HLP_SANITIZE_SCENARIO:-C2}"
 SEED="${HLP_SANITIZE_SEED:-0}"
-BUILD="$REPO/.ws/build-sanitize"
-DEVEL="$BUILD/devel"
-LOGS="$BUILD/sanitizer-logs"
 SUPPRESSIONS="$REPO/tools/sanitizer/lsan.supp"
 
 say() { printf '[sanitize] %s\n' "$*"; }
 
 # shellcheck disable=SC1091
 source "$REPO/tools/env.sh" || exit 1
+[ -n "${HLP_WORKSPACE:-}" ] || { say "FAILED: tools/env.sh did not set HLP_WORKSPACE (run make setup first)"; exit 1; }
 PY="$REPO/.venv/bin/python"
+BUILD="$HLP_WORKSPACE/build-sanitize"
+DEVEL="$BUILD/devel"
+LOGS="$BUILD/sanitizer-logs"
 
 # --- build ------------------------------------------------------------------------------------
 mkdir -p "$BUILD"
@@ -54,12 +56,12 @@ if ! cmake -S "$REPO" -B "$BUILD" -DCATKIN_DEVEL_PREFIX="$DEVEL" -DCATKIN_ENABLE
   say "FAILED: configure (full log: $BUILD/configure.log)"
   exit 1
 fi
-gtests=(test_dwa_core test_plugin_discovery)
+gtests=(test_dwa_core test_hybrid_core test_plugin_discovery)
 grep -q 'HLP_USE_COMPAT:INTERNAL=ON\|using the bundled compatible subset' "$BUILD/configure.log" "$BUILD/CMakeCache.txt" 2>/dev/null &&
   gtests+=(test_compat)
-say "building ${gtests[*]} dwa_core (-j$JOBS)"
+say "building ${gtests[*]} hlp_core (-j$JOBS)"
 build_started=$(date +%s)
-if ! nice -n 10 cmake --build "$BUILD" -j"$JOBS" --target "${gtests[@]}" dwa_core > "$BUILD/build.log" 2>&1; then
+if ! nice -n 10 cmake --build "$BUILD" -j"$JOBS" --target "${gtests[@]}" hlp_core > "$BUILD/build.log" 2>&1; then
   tail -n 60 "$BUILD/build.log" >&2
   say "FAILED: build (full log: $BUILD/build.log)"
   exit 1
@@ -92,7 +94,7 @@ done
 
 module="$DEVEL/lib/python3/dist-packages"
 libasan="$(gcc -print-file-name=libasan.so)"
-say "simulator: one DWA episode ($SCENARIO seed $SEED) through the sanitized dwa_core"
+say "simulator: one DWA episode ($SCENARIO seed $SEED) through the sanitized hlp_core"
 sim_started=$(date +%s)
 PYTHONPATH="$module:$REPO:${PYTHONPATH:-}" LD_PRELOAD="$libasan" \
   ASAN_OPTIONS="$common_asan:detect_leaks=0" \
