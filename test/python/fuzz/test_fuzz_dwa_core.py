@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import event, given
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from strategies import SPECIAL_FLOATS, cost_grids, plans, poses, resolutions, wild_floats
@@ -82,6 +82,7 @@ def test_dwa_cycle_gives_a_finite_command_or_a_value_error(
         return
     for _ in range(cycles):
         result = planner.compute(pose, velocity)
+        event("valid cycle" if result.valid else "invalid cycle")
         assert_finite_command(result.cmd)
         if not result.valid:
             assert result.cmd == (0.0, 0.0, 0.0)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import event, given
 from hypothesis import strategies as st
 from strategies import cost_grids, poses, resolutions, wild_floats
 
@@ -20,6 +20,7 @@ specs = st.builds(
     angle_subsamples=st.integers(1, 4),
     unknown_cost=st.integers(0, 254),
     goal_distance_clip=st.floats(0.1, 20.0),
+    history_frames=st.integers(1, 3),
 )
 
 # numpy's overflow and invalid-cast warnings mean undefined values were computed: fail on them.
@@ -34,13 +35,22 @@ pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
     goal=st.tuples(wild_floats(), wild_floats()),
     velocity=st.tuples(wild_floats(1.0), wild_floats(2.0)),
     spec=st.one_of(st.just(PolarSpec()), specs),
+    past=st.lists(st.one_of(st.none(), st.tuples(cost_grids(), resolutions(), st.tuples(wild_floats(), wild_floats()))), max_size=3),
+    fit_count=st.integers(0, 9).map(bool),
 )
-def test_observation_is_valid_or_a_value_error(costs, resolution, origin, pose, goal, velocity, spec) -> None:
+def test_observation_is_valid_or_a_value_error(costs, resolution, origin, pose, goal, velocity, spec, past, fit_count) -> None:
+    if fit_count:  # mostly as many past frames as the spec needs; sometimes any number
+        past = (past + [None] * 3)[: spec.history_frames - 1]
     try:
         costmap = Costmap(costs, resolution, *origin)
-        observation = build_observation(costmap, pose, goal, velocity, spec)
+        # None: the current costmap again (no earlier frame yet); a wrong count must be a ValueError too.
+        past_costmaps = [costmap if p is None else Costmap(p[0], p[1], *p[2]) for p in past]
+        observation = build_observation(costmap, pose, goal, velocity, spec, past_costmaps)
     except ValueError:
+        event("ValueError")
         return
+    event("observation")
+    assert len(past) == spec.history_frames - 1
     image, vector = observation.image, observation.vector
     assert image.shape == spec.image_shape and image.dtype == np.float32
     assert vector.shape == (VECTOR_SIZE,) and vector.dtype == np.float32

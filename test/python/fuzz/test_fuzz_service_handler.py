@@ -1,5 +1,7 @@
 """Fuzzing the SAC service request handler: it never raises, fails only with a named problem, and
-every successful answer is a finite command."""
+every successful answer is a finite command. With the shipped polar-v1 model, and with a
+random-weight polar-v2 model fed sequences of requests (its per-client frame history: gaps,
+clocks going back, jumps, resolution changes)."""
 
 from __future__ import annotations
 
@@ -8,11 +10,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import event, given
 from hypothesis import strategies as st
 from strategies import cost_grids, resolutions, wild_floats
 
-from sac_inference.policy import load_policy
+from sac_inference.env import EnvConfig
+from sac_inference.export import save_torchscript, write_card
+from sac_inference.networks import ActorHead, DeterministicActor, PolarEncoder
+from sac_inference.observation import VECTOR_SIZE
+from sac_inference.policy import load_policy, sha256_of
 from sac_inference.service_handler import CommandRequest, SacCommandHandler
 
 MODEL = Path(__file__).resolve().parents[3] / "sac_inference" / "models" / "sacplanner_polar_v1.pt"
@@ -24,6 +30,23 @@ pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 @pytest.fixture(scope="module")
 def handler() -> SacCommandHandler:
     return SacCommandHandler(load_policy(MODEL))
+
+
+@pytest.fixture(scope="module")
+def handler_v2(tmp_path_factory: pytest.TempPathFactory) -> SacCommandHandler:
+    """A handler with a random-weight polar-v2 model (3 cost frames)."""
+    import torch
+
+    config = EnvConfig().with_history_frames(3)
+    torch.manual_seed(0)
+    actor = DeterministicActor(PolarEncoder(config.polar.image_shape, feature_dim=16), ActorHead(16, VECTOR_SIZE, 2, 32),
+                               torch.from_numpy(config.limits.action_scale()), torch.from_numpy(config.limits.action_bias())).eval()
+    path = tmp_path_factory.mktemp("model_v2") / "fuzz_actor_v2.pt"
+    save_torchscript(actor, path, config.polar)
+    sha = sha256_of(path)
+    write_card({"model_id": f"fuzz-{sha[:8]}", "file": path.name, "sha256": sha,
+                "observation_version": config.polar.version, "polar_spec": config.polar.to_dict()}, path)
+    return SacCommandHandler(load_policy(path), clock=lambda: 1000.0)
 
 
 junk = st.one_of(st.none(), st.text(max_size=5), st.lists(st.integers(), max_size=3), st.booleans(), st.binary(max_size=4),
@@ -64,14 +87,15 @@ def requests(draw) -> CommandRequest:
         goal_y=field(3.0, 0.0),
         current_linear_velocity=field(1.0, 0.2),
         current_angular_velocity=field(2.0, 0.0),
+        stamp=draw(st.one_of(st.floats(0.0, 2000.0), st.just(0.0), wild_floats(100.0), junk)),
+        observation_version=draw(st.one_of(st.just(""), st.sampled_from(["polar-v1", "polar-v2", "polar-v9"]), junk)),
     )
 
 
-@given(request=requests())
-def test_handler_answers_every_request(handler: SacCommandHandler, request: CommandRequest) -> None:
-    reply = handler.compute(request)
+def check_reply(handler: SacCommandHandler, reply) -> None:
     assert math.isfinite(reply.inference_time_s) and reply.inference_time_s >= 0
     assert reply.model_id == handler.policy.model_id
+    event("answered" if reply.success else "refused")  # the share of each shows in --hypothesis-show-statistics
     if reply.success:
         assert reply.error_message == ""
         assert math.isfinite(reply.linear_velocity) and math.isfinite(reply.angular_velocity)
@@ -81,3 +105,14 @@ def test_handler_answers_every_request(handler: SacCommandHandler, request: Comm
         assert reply.error_message, "a failed reply must say why"
         assert not reply.error_message.startswith("internal error"), reply.error_message
         assert (reply.linear_velocity, reply.angular_velocity) == (0.0, 0.0)
+
+
+@given(request=requests())
+def test_handler_answers_every_request(handler: SacCommandHandler, request: CommandRequest) -> None:
+    check_reply(handler, handler.compute(request))
+
+
+@given(sequence=st.lists(requests(), min_size=1, max_size=5), client=st.sampled_from(["a", "b", ""]))
+def test_polar_v2_handler_answers_every_request_of_a_sequence(handler_v2: SacCommandHandler, sequence, client) -> None:
+    for request in sequence:
+        check_reply(handler_v2, handler_v2.compute(request, client=client))
