@@ -54,41 +54,52 @@ junk = st.one_of(st.none(), st.text(max_size=5), st.lists(st.integers(), max_siz
 sizes = st.one_of(st.integers(-2, 64), st.integers(), wild_floats(64.0), junk)
 
 
+FIELDS = ("costmap_data", "costmap_width", "costmap_height", "costmap_resolution", "costmap_origin_x", "costmap_origin_y",
+          "robot_x", "robot_y", "robot_yaw", "goal_x", "goal_y", "current_linear_velocity", "current_angular_velocity",
+          "stamp", "observation_version")
+
+
 @st.composite
 def requests(draw) -> CommandRequest:
-    """Mostly a well-formed grid with wild geometry and state; sometimes any field is junk."""
+    """A well-formed request, one with a single wild field, or one whose every field may be wild or junk."""
+    mode = draw(st.sampled_from(["valid", "one_wild", "all_wild"]))
+    bad = draw(st.sampled_from(FIELDS)) if mode == "one_wild" else None
+
+    def pick(name: str, plausible: st.SearchStrategy, wild: st.SearchStrategy):
+        return draw(wild if mode == "all_wild" or name == bad else plausible)
+
     grid = draw(cost_grids(64))
     height, width = grid.shape
-    data = draw(st.one_of(
-        st.just(grid.tobytes()),
-        st.just(grid.ravel().tolist()),
+    data = pick("costmap_data", st.sampled_from([grid.tobytes(), grid.ravel().tolist()]), st.one_of(
         st.just(grid.tobytes()[:-1]),
         st.lists(st.integers(-300, 300), max_size=width * height + 1),
         st.lists(wild_floats(), max_size=8),
         junk,
     ))
-    resolution = draw(resolutions())
-    origin = (-width * resolution / 2, -height * resolution / 2) if math.isfinite(resolution) else (0.0, 0.0)
+    resolution = pick("costmap_resolution", st.floats(0.02, 0.2), st.one_of(resolutions(), junk))
+    good_resolution = resolution if isinstance(resolution, float) and math.isfinite(resolution) and resolution > 0 else 0.05
+    half_x, half_y = width * good_resolution / 2, height * good_resolution / 2
 
-    def field(typical: float, plausible: float):
-        return draw(st.one_of(st.just(plausible), wild_floats(typical), junk))
+    def inside(half: float) -> st.SearchStrategy[float]:
+        return st.floats(-0.99 * half, 0.99 * half)
 
     return CommandRequest(
         costmap_data=data,
-        costmap_width=draw(st.one_of(st.just(width), sizes)),
-        costmap_height=draw(st.one_of(st.just(height), sizes)),
-        costmap_resolution=draw(st.one_of(st.just(resolution), junk)),
-        costmap_origin_x=field(10.0, origin[0]),
-        costmap_origin_y=field(10.0, origin[1]),
-        robot_x=field(3.0, 0.0),
-        robot_y=field(3.0, 0.0),
-        robot_yaw=field(math.pi, 0.0),
-        goal_x=field(3.0, 0.5),
-        goal_y=field(3.0, 0.0),
-        current_linear_velocity=field(1.0, 0.2),
-        current_angular_velocity=field(2.0, 0.0),
-        stamp=draw(st.one_of(st.floats(0.0, 2000.0), st.just(0.0), wild_floats(100.0), junk)),
-        observation_version=draw(st.one_of(st.just(""), st.sampled_from(["polar-v1", "polar-v2", "polar-v9"]), junk)),
+        costmap_width=pick("costmap_width", st.just(width), sizes),
+        costmap_height=pick("costmap_height", st.just(height), sizes),
+        costmap_resolution=resolution,
+        costmap_origin_x=pick("costmap_origin_x", st.just(-half_x), st.one_of(wild_floats(10.0), junk)),
+        costmap_origin_y=pick("costmap_origin_y", st.just(-half_y), st.one_of(wild_floats(10.0), junk)),
+        robot_x=pick("robot_x", inside(half_x), st.one_of(wild_floats(3.0), junk)),
+        robot_y=pick("robot_y", inside(half_y), st.one_of(wild_floats(3.0), junk)),
+        robot_yaw=pick("robot_yaw", st.floats(-math.pi, math.pi), st.one_of(wild_floats(math.pi), junk)),
+        goal_x=pick("goal_x", inside(half_x), st.one_of(wild_floats(3.0), junk)),
+        goal_y=pick("goal_y", inside(half_y), st.one_of(wild_floats(3.0), junk)),
+        current_linear_velocity=pick("current_linear_velocity", st.floats(-0.2, 0.6), st.one_of(wild_floats(1.0), junk)),
+        current_angular_velocity=pick("current_angular_velocity", st.floats(-1.5, 1.5), st.one_of(wild_floats(2.0), junk)),
+        stamp=pick("stamp", st.one_of(st.just(0.0), st.floats(0.0, 2000.0)), st.one_of(wild_floats(100.0), junk)),
+        observation_version=pick("observation_version", st.sampled_from(["", "polar-v1", "polar-v2"]),
+                                 st.one_of(st.just("polar-v9"), junk)),
     )
 
 
