@@ -7,6 +7,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+include(cmake/HlpSanitize.cmake)
 
 set(HLP_ROS_DEPS
   roscpp rospy std_msgs geometry_msgs nav_msgs sensor_msgs
@@ -186,6 +187,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_hybrid_parameters_ros hybrid_local_planner ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
   add_rostest_gtest(test_sac_service_client test/ros/sac_service_client.test test/ros/test_sac_service_client.cpp)
   target_link_libraries(test_sac_service_client hybrid_local_planner ${catkin_LIBRARIES})
+  add_rostest(test/ros/sac_faults.test)
   if(HLP_USE_COMPAT)
     # These feed the local costmap raw-cost grids on a topic, which only the bundled
     # Costmap2DROS reads; the real one builds its grid from layer plugins.
@@ -201,5 +203,6 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/hybrid_wraps_plugin.test)
     add_rostest_gtest(test_hybrid_planner_ros test/ros/hybrid_planner_ros.test test/ros/test_hybrid_planner_ros.cpp)
     target_link_libraries(test_hybrid_planner_ros hybrid_local_planner ${catkin_LIBRARIES})
+    add_rostest(test/ros/dwa_faults.test)
   endif()
 endif()

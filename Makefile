@@ -4,7 +4,10 @@
 #   make reference  make run, then copy its table and the C3 figures into docs/reference/ (the README shows them)
 #   make setup   only the setup: Debian packages, venv, catkin build
 #   make bench   the benchmarks (figures, not pass/fail)
-.PHONY: test run reference setup bench help
+#   make sanitize  gtests + one simulator episode under AddressSanitizer/UBSan (separate build folder)
+#   make fuzz-long the fuzz tests with the long hypothesis profile (>= 10 000 cases per target)
+#   make soak    the soaks: 100 000 SAC service requests, 1000 simulator episodes (figures + verdict)
+.PHONY: test run reference setup bench sanitize fuzz-long soak help
 
 SEEDS ?= 10
 RESULTS ?= results/evaluation
@@ -34,3 +37,14 @@ reference: run
 
 bench: setup
 	@bash -c 'source tools/env.sh && for b in bench/bench_*.py; do echo "== $$b"; python "$$b" || exit 1; done'
+
+sanitize: setup
+	@bash tools/run_sanitized.sh
+
+fuzz-long: setup
+	@bash -c 'source tools/env.sh && HLP_FUZZ_PROFILE=long nice -n 10 python -m pytest -q -p no:cacheprovider \
+		--hypothesis-show-statistics test/python/fuzz'
+
+soak: setup
+	@bash -c 'source tools/env.sh && nice -n 10 python bench/soak_sac_service.py --requests 100000 && \
+		nice -n 10 python bench/soak_episodes.py --episodes 1000'
