@@ -69,9 +69,6 @@ struct SacServiceClient::Shared
   std::string service_name;
   double reconnect_period = 0.5;
   double stall_timeout = 1.0;
-  // The persistent client, shared so that a stalled call can be cut from the control thread.
-  ros::ServiceClient shared_client;
-
   // Keeps the node started (service look-ups need it) for as long as the worker runs.
   std::unique_ptr<ros::NodeHandle> node;
 
@@ -103,8 +100,6 @@ SacAnswer SacServiceClient::Shared::call(SacCommand::Request& request, const std
     client = node->serviceClient<SacCommand>(name, true);
     client_service = name;
     have_client = true;
-    std::lock_guard<std::mutex> lock(mutex);
-    shared_client = client;
   }
   SacCommand srv;
   srv.request = std::move(request);
@@ -115,7 +110,6 @@ SacAnswer SacServiceClient::Shared::call(SacCommand::Request& request, const std
     {
       std::lock_guard<std::mutex> lock(mutex);
       connected = false;
-      shared_client = ros::ServiceClient();
     }
     return failure(SacAnswerStatus::kFailed, "call to " + name + " failed (the service went away or refused the connection)");
   }
@@ -231,13 +225,25 @@ bool SacServiceClient::submitRequest(const SacCommand::Request& request)
   if (shared_->in_flight)
   {
     shared_->skipped = true;
-    if (secondsBetween(shared_->in_flight_since, Clock::now()) > shared_->stall_timeout && shared_->shared_client)
+    if (secondsBetween(shared_->in_flight_since, Clock::now()) > shared_->stall_timeout)
     {
-      // Dropping the connection ends the blocked call (as failed) on the worker.
-      ros::ServiceClient stalled = shared_->shared_client;
-      shared_->shared_client = ros::ServiceClient();
+      // The stalled call is left to its worker, which ends once the call returns; a fresh worker with
+      // its own connection serves the next cycles. (Shutting the worker's client down from this
+      // thread races with the call inside roscpp.)
+      std::shared_ptr<Shared> fresh = std::make_shared<Shared>();
+      fresh->service_name = shared_->service_name;
+      fresh->reconnect_period = shared_->reconnect_period;
+      fresh->stall_timeout = shared_->stall_timeout;
+      fresh->node.reset(new ros::NodeHandle());
+      fresh->skipped = true;  // this cycle still reports the stalled request as busy
+      fresh->awaited = false;
+      fresh->in_flight_since = shared_->in_flight_since;
+      shared_->stopping = true;
+      shared_->wake_worker.notify_all();
       lock.unlock();
-      stalled.shutdown();
+      worker_.detach();
+      shared_ = fresh;
+      worker_ = std::thread([fresh]() { fresh->run(); });
     }
     return false;
   }

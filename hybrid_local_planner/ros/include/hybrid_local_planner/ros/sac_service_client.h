@@ -7,8 +7,9 @@
  * longer. An answer that arrives after its deadline is dropped when it comes in: it is never
  * handed to a later cycle. Only one request is on the wire at a time: while an earlier one is
  * still unanswered a new submit() is answered "busy" at once; a call still unanswered after
- * `stall_timeout` (a hung or dying service node whose socket stays open) is abandoned: its
- * connection is dropped, it ends as "failed", and the next request reconnects. When the service is missing or
+ * `stall_timeout` (a hung or dying service node whose socket stays open) is abandoned: it is left
+ * to its worker thread, which ends when the call returns, and a fresh worker with a new connection
+ * serves the next requests. When the service is missing or
  * its connection broke, the worker looks it up again at most every `reconnect_period` seconds
  * and reconnects when it is back; until then requests are answered "no_service" at once.
  */
