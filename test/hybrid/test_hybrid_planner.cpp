@@ -58,7 +58,9 @@ HybridParameters withMode(PlannerMode mode) {
 }
 
 TEST(HybridPlanner, SwitchesToSacAfterThreeBlockedVerdictsAndBackWhenClear) {
-  Rig rig;
+  HybridParameters p;
+  p.sac_goal_rule = SacGoalRule::kFirstFree;  // the seed's rule (the default picks past the blocked stretch)
+  Rig rig(p);
   const HybridDecision clear = rig.cycle();
   EXPECT_TRUE(clear.valid);
   EXPECT_EQ(clear.driver, Driver::kDwa);
