@@ -19,6 +19,8 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="publish_costmap" value="true"/>
     <arg name="time_limit" value="$(arg time_limit)"/>
+    <!-- The harness takes the bridge's plan and sends no goal: the scenario clock starts with the node. -->
+    <arg name="start_trigger" value="node"/>
   </include>
   <include if="$(arg sac_service)" file="$(find hybrid_local_planner)/launch/sac_service.launch"/>
 
