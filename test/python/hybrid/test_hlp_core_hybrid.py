@@ -122,7 +122,7 @@ def test_bad_parameters_are_named() -> None:
 
 def test_switches_to_sac_after_three_blocked_cycles_and_back() -> None:
     sac = RecordingSac()
-    planner = make_planner(sac, blocked_grid())
+    planner = make_planner(sac, blocked_grid(), sac_goal_rule="first_free")  # the seed's rule
     first, second, third = run_cycles(planner, 3)
     assert [d["driver"] for d in (first, second, third)] == ["dwa", "dwa", "sac"]
     assert third["reason"] == "path_blocked"
@@ -155,7 +155,7 @@ def test_switches_to_sac_after_three_blocked_cycles_and_back() -> None:
 def test_second_goal_rule_aims_beyond_the_obstacle() -> None:
     grid = row_grid()
     grid[10, 7:12] = 254  # covers the second and third waypoints (cells 8 and 11)
-    first = make_planner(RecordingSac(), grid).compute(ROBOT, STILL, 0.1)
+    first = make_planner(RecordingSac(), grid, sac_goal_rule="first_free").compute(ROBOT, STILL, 0.1)
     after = make_planner(RecordingSac(), grid, sac_goal_rule="first_free_after_blocked").compute(ROBOT, STILL, 0.1)
     assert first["sac_goal"]["index"] == 0
     assert after["sac_goal"]["index"] == 3
