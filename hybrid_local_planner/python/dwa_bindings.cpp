@@ -249,6 +249,20 @@ class PyDwaPlanner {
         throw py::value_error("the plan has a non-finite pose");
       }
     }
+    // A plan used as given must be cropped to the costmap, as transformGlobalPlan gives it to findBestPath: a pose
+    // far off it would be densified cell by cell over the whole distance.
+    const auto& costmap = planner_->planner().costmap();
+    const double width = costmap.size_x * costmap.resolution;
+    const double height = costmap.size_y * costmap.resolution;
+    const double centre_x = costmap.origin_x + 0.5 * width;
+    const double centre_y = costmap.origin_y + 0.5 * height;
+    const double reach = 10.0 * std::hypot(width, height);
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      if (!(std::hypot(plan[i].x - centre_x, plan[i].y - centre_y) <= reach)) {
+        throw py::value_error("the plan is not cropped to the costmap: pose " + std::to_string(i) + " lies more than " +
+                              std::to_string(reach) + " m from the costmap's centre");
+      }
+    }
   }
 
   std::unique_ptr<dwa::DwaLocalPlanner> planner_;
@@ -334,7 +348,9 @@ void bindDwa(py::module_& m) {
            "position (latched or within tolerance), heading within tolerance, and stopped")
       .def("find_best_path", &PyDwaPlanner::findBestPath, py::arg("pose"), py::arg("velocity"),
            py::arg("plan") = py::none(), py::arg("all_samples") = false,
-           "one findBestPath on `plan` used as given (set_plan first when given; the stored plan otherwise)")
+           "one findBestPath on `plan` used as given (set_plan first when given; the stored plan otherwise); the plan must "
+           "be cropped to the costmap as transformGlobalPlan gives it (a pose more than 10 costmap diagonals from its "
+           "centre is a ValueError)")
       .def("stop_rotate", &PyDwaPlanner::stopRotate, py::arg("pose"), py::arg("velocity"),
            "one stop/rotate step toward the stored plan's goal with the critics as last prepared")
       .def("time_find_best_path", &PyDwaPlanner::timeFindBestPath, py::arg("pose"), py::arg("velocity"),
