@@ -24,6 +24,7 @@ endif()
 
 add_library(hybrid_local_planner_core STATIC
   src/geometry/angles.cpp
+  src/geometry/cycle_inputs.cpp
   src/dwa/dwa_planner.cpp
   src/dwa/local_planner.cpp
   src/dwa/map_grid.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "hybrid_local_planner/geometry/cycle_inputs.h"
 #include "hybrid_local_planner/geometry/plan_utils.h"
 
 namespace hybrid_local_planner {
@@ -13,8 +14,6 @@ using geometry::cropPlanToWindow;
 using geometry::localWindowRadius;
 using geometry::prunePlan;
 namespace {
-
-bool finite3(double a, double b, double c) { return std::isfinite(a) && std::isfinite(b) && std::isfinite(c); }
 
 std::string formatPoint(double x, double y) {
   std::ostringstream out;
@@ -88,22 +87,9 @@ void DwaLocalPlanner::updateGlobalPlan(const Plan& plan) {
 
 std::string DwaLocalPlanner::checkInputs(const Pose2D& pose, const Velocity2D& velocity) const {
   const CostmapView& map = planner_.costmap();
-  if (map.empty()) {
-    return "no costmap has been set (or it has no cells)";
-  }
-  if (!(std::isfinite(map.resolution) && map.resolution > 0.0) || !std::isfinite(map.origin_x) ||
-      !std::isfinite(map.origin_y)) {
-    return "the costmap resolution must be positive and finite and its origin finite";
-  }
-  if (!finite3(pose.x, pose.y, pose.yaw)) {
-    std::ostringstream out;
-    out << "robot pose is not finite: x=" << pose.x << " y=" << pose.y << " yaw=" << pose.yaw;
-    return out.str();
-  }
-  if (!finite3(velocity.vx, velocity.vy, velocity.vth)) {
-    std::ostringstream out;
-    out << "robot velocity is not finite: vx=" << velocity.vx << " vy=" << velocity.vy << " vth=" << velocity.vth;
-    return out.str();
+  const std::string basic = geometry::checkCycleInputs(map, pose, velocity);
+  if (!basic.empty()) {
+    return basic;
   }
   if (footprint_.empty()) {
     return "the robot footprint is empty";
@@ -118,7 +104,7 @@ std::string DwaLocalPlanner::checkInputs(const Pose2D& pose, const Velocity2D& v
   }
   for (std::size_t i = 0; i < global_plan_.size(); ++i) {
     const PlanPose& p = global_plan_[i];
-    if (!finite3(p.x, p.y, p.yaw)) {
+    if (!geometry::allFinite(p.x, p.y, p.yaw)) {
       return "global plan pose " + std::to_string(i) + " is not finite";
     }
   }
@@ -230,8 +216,8 @@ StopRotateCommand DwaLocalPlanner::stopRotate(const Pose2D& pose, const Velocity
 }
 
 bool DwaLocalPlanner::isGoalReached(const Pose2D& pose, const Velocity2D& velocity) {
-  if (global_plan_.empty() || !finite3(pose.x, pose.y, pose.yaw) ||
-      !finite3(velocity.vx, velocity.vy, velocity.vth)) {
+  if (global_plan_.empty() || !geometry::allFinite(pose.x, pose.y, pose.yaw) ||
+      !geometry::allFinite(velocity.vx, velocity.vy, velocity.vth)) {
     return false;
   }
   return controller_.isGoalReached(pose, velocity, global_plan_.back(), parameters());

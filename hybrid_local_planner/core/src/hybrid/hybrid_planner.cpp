@@ -7,13 +7,12 @@
 #include <stdexcept>
 
 #include "hybrid_local_planner/geometry/angles.h"
+#include "hybrid_local_planner/geometry/cycle_inputs.h"
 #include "hybrid_local_planner/geometry/plan_utils.h"
 
 namespace hybrid_local_planner {
 namespace hybrid {
 namespace {
-
-bool finite3(double a, double b, double c) { return std::isfinite(a) && std::isfinite(b) && std::isfinite(c); }
 
 double secondsBetween(SacClock::time_point from, SacClock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
@@ -85,28 +84,15 @@ bool HybridPlanner::isGoalReached(const Pose2D& pose, const Velocity2D& velocity
 }
 
 std::string HybridPlanner::checkInputs(const Pose2D& pose, const Velocity2D& velocity) const {
-  if (costmap_.empty()) {
-    return "no costmap has been set (or it has no cells)";
-  }
-  if (!(std::isfinite(costmap_.resolution) && costmap_.resolution > 0.0) || !std::isfinite(costmap_.origin_x) ||
-      !std::isfinite(costmap_.origin_y)) {
-    return "the costmap resolution must be positive and finite and its origin finite";
-  }
-  if (!finite3(pose.x, pose.y, pose.yaw)) {
-    std::ostringstream out;
-    out << "robot pose is not finite: x=" << pose.x << " y=" << pose.y << " yaw=" << pose.yaw;
-    return out.str();
-  }
-  if (!finite3(velocity.vx, velocity.vy, velocity.vth)) {
-    std::ostringstream out;
-    out << "robot velocity is not finite: vx=" << velocity.vx << " vy=" << velocity.vy << " vth=" << velocity.vth;
-    return out.str();
+  const std::string basic = geometry::checkCycleInputs(costmap_, pose, velocity);
+  if (!basic.empty()) {
+    return basic;
   }
   if (plan_.empty()) {
     return "the global plan is empty";
   }
   for (std::size_t i = 0; i < plan_.size(); ++i) {
-    if (!finite3(plan_[i].x, plan_[i].y, plan_[i].yaw)) {
+    if (!geometry::allFinite(plan_[i].x, plan_[i].y, plan_[i].yaw)) {
       return "global plan pose " + std::to_string(i) + " is not finite";
     }
   }
