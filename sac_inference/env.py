@@ -229,6 +229,18 @@ class SacPlannerEnv(gym.Env):
     def _apply_limits(self, command: np.ndarray) -> np.ndarray:
         return np.array(limit_velocity(tuple(self.velocity), tuple(command), self.config.limits, self.config.control_period))
 
+    def _advance_movers(self, x: float, y: float, dt: float) -> None:
+        """Move the discs by ``dt``, holding those whose step would walk them into the robot at (x, y)."""
+        old = self.movers[:, 0:2]
+        new = old + self.movers[:, 2:4] * dt
+        gap = self.config.scenario.moving_yield_gap
+        if gap >= 0.0:
+            d_old = np.hypot(old[:, 0] - x, old[:, 1] - y)
+            d_new = np.hypot(new[:, 0] - x, new[:, 1] - y)
+            hold = (d_new < d_old) & (d_new < self.config.scenario.robot_radius + self.movers[:, 4] + gap)
+            new[hold] = old[hold]
+        self.movers[:, 0:2] = new
+
     def _integrate(self) -> bool:
         """Advance the pose (and the moving discs) over one control period; True if the robot disc touched an obstacle."""
         sub_dt = self.config.control_period / self.config.integration_substeps
@@ -239,7 +251,7 @@ class SacPlannerEnv(gym.Env):
             x, y, yaw = advance_pose(x, y, yaw, v, w, sub_dt)
             hit_mover = False
             if len(self.movers):
-                self.movers[:, 0:2] += self.movers[:, 2:4] * sub_dt
+                self._advance_movers(x, y, sub_dt)
                 hit_mover = bool(np.any(np.hypot(self.movers[:, 0] - x, self.movers[:, 1] - y) < radius + self.movers[:, 4]))
             if hit_mover or self._clearance_at(x, y) < radius:
                 self.pose = np.array([x, y, yaw])

@@ -50,6 +50,9 @@ class ScenarioParams:
         moving_radius_max: largest moving disc radius (m).
         moving_crossing_time_max: latest time (s) at which a moving disc crosses the start-goal line.
         moving_start_clearance: free distance (m) kept between a moving disc's initial edge and the robot's.
+        moving_yield_gap: moving discs are people, who do not walk into a robot: a disc stands still for a substep
+            whenever that step would bring it nearer to the robot and its edge within this gap (m) of the robot's
+            edge, and walks on once the robot has made room. Negative: discs move whatever the robot does.
     """
 
     world_size: float = 12.8
@@ -74,6 +77,7 @@ class ScenarioParams:
     moving_radius_max: float = 0.3
     moving_crossing_time_max: float = 6.0
     moving_start_clearance: float = 0.5
+    moving_yield_gap: float = 0.1
 
 
 @dataclass(frozen=True)

@@ -102,6 +102,14 @@ class TrainOptions:
         output_dir: folder for logs, checkpoints and actors.
         save_replay: store the replay buffer beside the checkpoint so resume continues exactly.
         progress: show a tqdm progress bar.
+        init_from: exported model (``.pt`` with its card) whose encoder and actor start the run ('' starts from
+            random weights). A ``polar-v1`` model can start a ``polar-v2`` run: its cost and goal channels keep
+            their weights and the history channels start at zero, so the new network first acts exactly as the
+            old one. Encoder channels, feature size and hidden width must match.
+        critic_warmup_updates: first updates (after learning_starts) that train only the Q heads, with the encoder,
+            the actor and the temperature frozen, so that a fresh critic learns the started policy's values before
+            it steers the actor. With init_from, the env steps before learning_starts use the started policy's
+            samples instead of uniform random actions.
     """
 
     seed: int = 1
@@ -150,6 +158,8 @@ class TrainOptions:
     save_replay: bool = True
     progress: bool = True
     plot: bool = True
+    init_from: str = ""
+    critic_warmup_updates: int = 0
 
     def __post_init__(self) -> None:
         if self.observation_version not in OBSERVATION_VERSIONS:
@@ -161,6 +171,8 @@ class TrainOptions:
         if not 0.0 <= self.handover_fraction <= 1.0:
             raise ValueError(f"handover_fraction must be in [0, 1], got {self.handover_fraction}")
         self.encoder_channels = tuple(int(c) for c in self.encoder_channels)
+        if self.critic_warmup_updates < 0:
+            raise ValueError(f"critic_warmup_updates must be >= 0, got {self.critic_warmup_updates}")
 
 
 class ReplayBuffer:
@@ -331,6 +343,7 @@ class SacAgent:
     def update(self, batch: dict[str, torch.Tensor], generator: torch.Generator) -> dict[str, float]:
         """One critic update, and every ``actor_update_every`` updates an actor and temperature update."""
         o = self.options
+        warming_up = self.updates < o.critic_warmup_updates
         alpha = self.log_alpha.exp().detach()
         with torch.no_grad():
             target = torch.zeros_like(batch["reward"])
@@ -343,7 +356,8 @@ class SacAgent:
         critic_loss = torch.zeros(())
         first_features = None
         for m in range(o.drq_m):
-            features = self.critic.encoder(random_shift(batch["image"], o.augment_pad, generator))
+            with torch.set_grad_enabled(not warming_up):
+                features = self.critic.encoder(random_shift(batch["image"], o.augment_pad, generator))
             if m == 0:
                 first_features = features
             q1, q2 = self.critic.q_values(features, batch["vector"], batch["action"])
@@ -354,7 +368,9 @@ class SacAgent:
         stats = {"critic_loss": critic_loss.item() / o.drq_m, "q": q1.detach().mean().item()}
 
         self.updates += 1
-        if self.updates % o.actor_update_every == 0:
+        if warming_up:
+            stats["warmup"] = 1.0
+        elif self.updates % o.actor_update_every == 0:
             features = first_features.detach()
             action, log_prob, _ = self.actor.sample(features, batch["vector"])
             q1, q2 = self.critic.q_values(features, batch["vector"], action)
@@ -369,7 +385,8 @@ class SacAgent:
             self.critic.zero_grad(set_to_none=True)
             stats.update(actor_loss=actor_loss.item(), entropy=-log_prob.detach().mean().item())
         if self.updates % o.target_update_every == 0:
-            soft_update(self.critic.encoder, self.critic_target.encoder, o.encoder_tau)
+            if not warming_up:
+                    soft_update(self.critic.encoder, self.critic_target.encoder, o.encoder_tau)
             soft_update(self.critic.q1, self.critic_target.q1, o.critic_tau)
             soft_update(self.critic.q2, self.critic_target.q2, o.critic_tau)
         return stats
@@ -396,6 +413,38 @@ class SacAgent:
             "alpha_optimizer": self.alpha_optimizer.state_dict(),
             "updates": self.updates,
         }
+
+    def initialise_from_export(self, model_file: str | Path) -> None:
+        """Copy the encoder and actor weights of an exported model into the critic's encoder (and its target)
+        and the actor head; extra input channels of this network start at zero."""
+        path = Path(model_file)
+        try:
+            exported = torch.jit.load(str(path), map_location="cpu").state_dict()
+        except (RuntimeError, OSError, ValueError) as error:
+            raise ValueError(f"init_from: cannot load the exported model {path}: {error}") from None
+        encoder_state = self.critic.encoder.state_dict()
+        for name, own in encoder_state.items():
+            key = f"encoder.{name}"
+            if key not in exported:
+                raise ValueError(f"init_from: {path} has no {key}")
+            source = exported[key]
+            if name == "convs.0.weight" and source.shape[1] <= own.shape[1] and source.shape[0] == own.shape[0] and source.shape[2:] == own.shape[2:]:
+                widened = torch.zeros_like(own)
+                widened[:, : source.shape[1]] = source
+                source = widened
+            if source.shape != own.shape:
+                raise ValueError(f"init_from: {path}'s {key} has shape {tuple(source.shape)}, this network needs {tuple(own.shape)}")
+            encoder_state[name] = source.clone()
+        actor_state = self.actor.state_dict()
+        for name, own in actor_state.items():
+            key = f"head.{name}"
+            if key not in exported or exported[key].shape != own.shape:
+                found = tuple(exported[key].shape) if key in exported else "nothing"
+                raise ValueError(f"init_from: {path}'s {key} is {found}, this network needs {tuple(own.shape)}")
+            actor_state[name] = exported[key].clone()
+        self.critic.encoder.load_state_dict(encoder_state)
+        self.critic_target.encoder.load_state_dict(encoder_state)
+        self.actor.load_state_dict(actor_state)
 
     def load_state_dict(self, state: dict) -> None:
         """Restore from :meth:`state_dict` output."""
@@ -460,6 +509,8 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     envs = [make_env(env_config, difficulty=options.curriculum_start) for _ in range(options.num_envs)]
     image_shape = env_config.polar.image_shape
     agent = SacAgent(options, image_shape)
+    if options.init_from and not resume:
+        agent.initialise_from_export(options.init_from)
     buffer = ReplayBuffer(options.buffer_size, image_shape, VECTOR_SIZE, 2)
     rng = np.random.default_rng(options.seed)
     generator = torch.Generator().manual_seed(options.seed)
@@ -567,7 +618,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
             break
         images = np.stack([o["image"] for o in observations])
         vectors = np.stack([o["vector"] for o in observations])
-        if env_steps < options.learning_starts:
+        if env_steps < options.learning_starts and not options.init_from:
             actions = rng.uniform(-1.0, 1.0, size=(len(envs), 2)).astype(np.float32)
         else:
             actions = agent.act(images, vectors, deterministic=False)

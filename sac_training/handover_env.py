@@ -65,6 +65,10 @@ class HandoverParams:
         no_static_layer_probability: chance of an episode whose local costmap has no static layer (LiDAR only).
         initial_velocity_probability: chance that the robot starts moving (the hybrid hands over a moving robot).
         substeps: collision checks (and integration steps) per control period.
+        yield_gap: people keep their distance: a walker stands still for a substep whenever that step would bring it
+            nearer to the robot and its centre within its radius + the robot's circumscribed radius + this gap (m)
+            of the robot's centre; it walks on (its timetable delayed) once the robot has made room. Negative: people
+            walk their timetable whatever the robot does.
     """
 
     world: WorldParams = field(default_factory=WorldParams)
@@ -79,6 +83,7 @@ class HandoverParams:
     no_static_layer_probability: float = 0.3
     initial_velocity_probability: float = 0.5
     substeps: int = 4
+    yield_gap: float = 0.1
 
 
 class HandoverEnv(gym.Env):
@@ -172,6 +177,8 @@ class HandoverEnv(gym.Env):
         self._occupancy = world.true_occupied.astype(np.float32)
         self.follower = PlanFollower(world.plan, self.params.waypoints)
         self.appeared: list[AppearingObstacle] = []
+        self.walk_clock = np.zeros(len(world.walkers))
+        """Each walker's own timetable time (s): the episode time less the time it stood aside for the robot."""
         self.state = RobotState(*world.start, v=float(velocity[0]), w=float(velocity[1]))
         self.steps = 0
         self.time = 0.0
@@ -183,7 +190,7 @@ class HandoverEnv(gym.Env):
     # -- sensing -------------------------------------------------------------------------
     def discs(self) -> tuple[np.ndarray, np.ndarray]:
         """Centres (M, 2) and radii (M,) of the people and the appeared obstacles now."""
-        items = [(*w.position(self.time), w.radius) for w in self.world.walkers]
+        items = [(*w.position(t), w.radius) for w, t in zip(self.world.walkers, self.walk_clock)]
         items += [(a.x, a.y, a.radius) for a in self.appeared]
         if not items:
             return np.zeros((0, 2)), np.zeros(0)
@@ -239,12 +246,27 @@ class HandoverEnv(gym.Env):
             self.state = step_robot(self.state, float(command[0]), float(command[1]), dt, self.robot)
             self.time += dt
             s = self.state
+            self._advance_walkers(s.x, s.y, dt)
             centres, radii = self.discs()
             polygon = transform_footprint(self.robot.footprint, s.x, s.y, s.yaw)
             contact = self.checker.nearest(polygon, s.x, s.y, centres, radii, 0.0)
             if contact is not None and contact.distance <= 0.0:
                 return True
         return False
+
+    def _advance_walkers(self, x: float, y: float, dt: float) -> None:
+        """Advance each walker's timetable by ``dt`` unless that step would walk it into the robot at (x, y)."""
+        gap = self.params.yield_gap
+        for i, walker in enumerate(self.world.walkers):
+            later = self.walk_clock[i] + dt
+            if gap >= 0.0:
+                old = walker.position(self.walk_clock[i])
+                new = walker.position(later)
+                d_old = math.hypot(old[0] - x, old[1] - y)
+                d_new = math.hypot(new[0] - x, new[1] - y)
+                if d_new < d_old and d_new < walker.radius + self.circumscribed + gap:
+                    continue
+            self.walk_clock[i] = later
 
     def _appear(self) -> None:
         s = self.state

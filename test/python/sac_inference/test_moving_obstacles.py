@@ -14,14 +14,15 @@ from sac_inference.scenario import MovingDisc, ScenarioGenerator
 
 DEFAULT = EnvConfig()
 MOVING = dataclasses.replace(DEFAULT, scenario=dataclasses.replace(DEFAULT.scenario, moving_obstacles_max=3))
+RECKLESS = dataclasses.replace(MOVING, scenario=dataclasses.replace(MOVING.scenario, moving_yield_gap=-1.0))
 RES = DEFAULT.scenario.resolution
 LIMITS = DEFAULT.limits
 STOP = ((np.zeros(2, dtype=np.float32) - LIMITS.action_bias()) / LIMITS.action_scale()).astype(np.float32)
 
 
-def env_with(movers: tuple[MovingDisc, ...], start=(6.4, 6.4, 0.0), goal=(9.0, 6.4)) -> SacPlannerEnv:
+def env_with(movers: tuple[MovingDisc, ...], start=(6.4, 6.4, 0.0), goal=(9.0, 6.4), config: EnvConfig = MOVING) -> SacPlannerEnv:
     """Env on an obstacle-free world with the given moving discs."""
-    env = SacPlannerEnv(MOVING)
+    env = SacPlannerEnv(config)
     cells = env.generator.cells
     env.load_scenario(env.generator.from_obstacles(np.zeros((cells, cells), dtype=bool), start, goal, movers))
     return env
@@ -64,15 +65,44 @@ def test_moving_disc_is_drawn_into_the_costmap_as_a_static_one_would_be() -> Non
     np.testing.assert_array_equal(env._occupancy, static.lethal.astype(np.float32))
 
 
-def test_moving_disc_running_into_a_standing_robot_is_a_collision() -> None:
+def test_disc_that_does_not_yield_running_into_a_standing_robot_is_a_collision() -> None:
     # Gap between the disc's edge and the robot's: 1.0 - 0.2 - 0.22 = 0.58 m, closed at 0.8 m/s after 0.725 s (step 4).
-    env = env_with((MovingDisc(5.4, 6.4, 0.8, 0.0, 0.2),))
+    env = env_with((MovingDisc(5.4, 6.4, 0.8, 0.0, 0.2),), config=RECKLESS)
     for step in range(1, 4):
         _, _, terminated, _, info = env.step(STOP)
         assert not terminated, f"collision reported too early, at step {step}"
     _, reward, terminated, _, info = env.step(STOP)
     assert terminated and info["collision"]
     assert reward < -DEFAULT.reward.r_max + 0.6
+
+
+def test_disc_stops_short_of_a_standing_robot_and_walks_on_when_it_leaves() -> None:
+    env = env_with((MovingDisc(5.4, 6.4, 0.8, 0.0, 0.2),))
+    for _ in range(10):
+        _, _, terminated, _, _ = env.step(STOP)
+        assert not terminated
+    gap = env.pose[0] - env.movers[0, 0] - 0.2 - DEFAULT.scenario.robot_radius
+    # It stops at the last substep (0.8 m/s x 0.05 s) that keeps it outside the gap.
+    step = 0.8 * DEFAULT.control_period / DEFAULT.integration_substeps
+    assert DEFAULT.scenario.moving_yield_gap <= gap <= DEFAULT.scenario.moving_yield_gap + step + 1e-9
+    held = env.movers[0, 0]
+    env.step(STOP)
+    assert env.movers[0, 0] == held
+    # Turned away, the robot drives off along +x at the disc's speed or less; the disc follows again.
+    back = ((np.array([0.5, 0.0], dtype=np.float32) - LIMITS.action_bias()) / LIMITS.action_scale()).astype(np.float32)
+    for _ in range(5):
+        env.step(back)
+    assert env.movers[0, 0] > held + 0.1
+
+
+def test_robot_driving_into_a_yielding_disc_is_still_a_collision() -> None:
+    env = env_with((MovingDisc(7.2, 6.4, 0.0, 0.0, 0.2),))
+    ahead = ((np.array([0.5, 0.0], dtype=np.float32) - LIMITS.action_bias()) / LIMITS.action_scale()).astype(np.float32)
+    for _ in range(20):
+        _, _, terminated, _, info = env.step(ahead)
+        if terminated:
+            break
+    assert terminated and info["collision"]
 
 
 def test_proximity_penalty_counts_moving_discs() -> None:

@@ -245,3 +245,65 @@ def test_bad_observation_and_scenario_options_are_refused() -> None:
         TrainOptions(scenarios="barn")
     with pytest.raises(ValueError, match="handover_fraction"):
         TrainOptions(handover_fraction=1.5)
+
+
+def test_a_polar_v2_run_started_from_a_polar_v1_model_first_acts_as_that_model(random_model: Path) -> None:
+    options = TrainOptions(observation_version="polar-v2", history_frames=3, init_from=str(random_model))
+    config = training_env_config(options)
+    agent = SacAgent(options, config.polar.image_shape)
+    agent.initialise_from_export(options.init_from)
+    v1 = load_policy(random_model)
+    rng = np.random.default_rng(0)
+    images = rng.random((6, *config.polar.image_shape)).astype(np.float32)
+    vectors = rng.uniform(-1, 1, (6, 5)).astype(np.float32)
+    expected = config.limits.action_from_command(v1.commands(images[:, :2], vectors))
+    np.testing.assert_allclose(agent.act(images, vectors, deterministic=True), expected, atol=1e-5)
+    # The target encoder starts equal, and the history channels start at zero.
+    first = agent.critic.encoder.convs[0].weight
+    assert torch.equal(first, agent.critic_target.encoder.convs[0].weight)
+    assert torch.count_nonzero(first[:, 2:]) == 0 and torch.count_nonzero(first[:, :2]) > 0
+
+
+def test_init_from_a_model_with_other_sizes_names_the_mismatch(random_model: Path, tmp_path: Path) -> None:
+    options = TrainOptions(hidden=64, init_from=str(random_model))
+    agent = SacAgent(options, EnvConfig().polar.image_shape)
+    with pytest.raises(ValueError, match=r"head\.net\.0\.weight"):
+        agent.initialise_from_export(options.init_from)
+    broken = tmp_path / "broken.pt"
+    broken.write_bytes(b"not a model")
+    with pytest.raises(ValueError, match="cannot load the exported model"):
+        agent.initialise_from_export(broken)
+
+
+def test_critic_warmup_trains_only_the_q_heads(random_model: Path) -> None:
+    options = TrainOptions(init_from=str(random_model), critic_warmup_updates=3, actor_update_every=1, target_update_every=1, batch_size=8)
+    agent = SacAgent(options, EnvConfig().polar.image_shape)
+    agent.initialise_from_export(options.init_from)
+    rng = np.random.default_rng(1)
+    shape = EnvConfig().polar.image_shape
+    batch = {
+        "image": torch.rand(8, *shape),
+        "next_image": torch.rand(8, *shape),
+        "vector": torch.rand(8, 5),
+        "next_vector": torch.rand(8, 5),
+        "action": torch.rand(8, 2) * 2 - 1,
+        "reward": torch.from_numpy(rng.normal(size=(8, 1)).astype(np.float32)),
+        "terminal": torch.zeros(8, 1),
+        "discount": torch.full((8, 1), 0.97),
+    }
+    generator = torch.Generator().manual_seed(0)
+    frozen = {name: p.detach().clone() for name, p in [*agent.critic.encoder.named_parameters(), *(("actor." + n, p) for n, p in agent.actor.named_parameters())]}
+    q_before = agent.critic.q1[0].weight.detach().clone()
+    alpha = agent.alpha
+    for _ in range(3):
+        agent.update(batch, generator)
+    current = dict([*agent.critic.encoder.named_parameters(), *(("actor." + n, p) for n, p in agent.actor.named_parameters())])
+    for name, before in frozen.items():
+        assert torch.equal(before, current[name]), name
+    assert not torch.equal(q_before, agent.critic.q1[0].weight)
+    assert agent.alpha == alpha
+    agent.update(batch, generator)  # the warm-up is over: the encoder and the actor learn
+    assert not torch.equal(frozen["convs.0.weight"], agent.critic.encoder.convs[0].weight)
+    assert not torch.equal(frozen["actor.net.0.weight"], agent.actor.net[0].weight)
+    with pytest.raises(ValueError, match="critic_warmup_updates"):
+        TrainOptions(critic_warmup_updates=-1)

@@ -175,3 +175,34 @@ def test_proximity_penalty_counts_walls_and_people_near_the_robot() -> None:
     world.true_occupied[:, 62:64] = True  # a wall 0.1-0.2 m beside x = 3.0 (cells 62-63 span 3.1-3.2 m)
     env.load_world(world)
     assert env.proximity() > near_person
+
+
+def test_a_person_walking_at_a_standing_robot_stops_short_and_walks_on_once_it_has_room() -> None:
+    person = Walker(0.25, walk_polyline(np.array([[6.0, 6.4], [0.5, 6.4]]), 1.2, 0.0))
+    env = HandoverEnv(V2)
+    env.load_world(open_world([person]))
+    for _ in range(25):
+        _, _, terminated, _, _ = env.step(STOP)
+        assert not terminated
+    centres, _ = env.discs()
+    gap = centres[0, 0] - env.state.x - 0.25 - env.circumscribed
+    step = 1.2 * V2.control_period / env.params.substeps
+    assert env.params.yield_gap <= gap <= env.params.yield_gap + step + 1e-9
+    assert env.walk_clock[0] < env.time - 1.0  # its timetable is behind the episode clock
+    held = env.walk_clock[0]
+    # The robot backs off: the person follows on its timetable again.
+    back = ((np.array([-0.2, 0.0], dtype=np.float32) - LIMITS.action_bias()) / LIMITS.action_scale()).astype(np.float32)
+    for _ in range(5):
+        env.step(back)
+    assert env.walk_clock[0] > held
+
+
+def test_people_that_do_not_yield_walk_into_a_standing_robot() -> None:
+    person = Walker(0.25, walk_polyline(np.array([[6.0, 6.4], [0.5, 6.4]]), 1.2, 0.0))
+    env = HandoverEnv(V2, params=dataclasses.replace(HandoverEnv(V2).params, yield_gap=-1.0))
+    env.load_world(open_world([person]))
+    for _ in range(25):
+        _, _, terminated, _, info = env.step(STOP)
+        if terminated:
+            break
+    assert info["collision"]
