@@ -28,6 +28,7 @@ def command_request(
     pose: Sequence[float],
     goal: Sequence[float],
     velocity: Sequence[float],
+    stamp: float = 0.0,
 ) -> CommandRequest:
     """The service request for one SAC query.
 
@@ -38,6 +39,7 @@ def command_request(
         pose: robot (x, y, yaw) in the costmap frame.
         goal: goal waypoint (x, y) in the costmap frame.
         velocity: current (v m/s, w rad/s).
+        stamp: time (s) of the costmap and pose (the simulated clock); 0: the handler's clock.
 
     Raises:
         ValueError: the costs are not a 2-D array, or a vector has the wrong length.
@@ -63,6 +65,7 @@ def command_request(
         goal_y=goal[1],
         current_linear_velocity=velocity[0],
         current_angular_velocity=velocity[1],
+        stamp=stamp,
     )
 
 
@@ -78,13 +81,19 @@ class InProcessSacSource:
         requests: queries answered so far.
         failures: queries answered with ``success = False``.
         last_error: the error message of the latest failed query ("" before any).
+        client: the caller name under which the handler keeps this source's earlier costmaps
+            (``polar-v2``); unique per source, so one source per run gives one history per run.
     """
+
+    _instances = 0
 
     def __init__(self, policy: LoadedPolicy | None = None, model_path: str | Path | None = None) -> None:
         self.handler = SacCommandHandler(policy if policy is not None else load_policy(model_path))
         self.requests = 0
         self.failures = 0
         self.last_error = ""
+        InProcessSacSource._instances += 1
+        self.client = f"inprocess-{InProcessSacSource._instances}"
 
     @property
     def model_id(self) -> str:
@@ -99,16 +108,17 @@ class InProcessSacSource:
         pose: Sequence[float],
         goal: Sequence[float],
         velocity: Sequence[float],
+        stamp: float = 0.0,
     ) -> CommandReply:
         """The reply to one query (arguments as for :func:`command_request`); never raises."""
         started = time.perf_counter()
         self.requests += 1
         try:
-            request = command_request(costs, resolution, origin, pose, goal, velocity)
+            request = command_request(costs, resolution, origin, pose, goal, velocity, stamp)
         except (TypeError, ValueError) as error:
             reply = CommandReply(False, f"malformed request: {error}", 0.0, 0.0, time.perf_counter() - started, self.model_id)
         else:
-            reply = self.handler.compute(request)
+            reply = self.handler.compute(request, client=self.client)
         if not reply.success:
             self.failures += 1
             self.last_error = reply.error_message

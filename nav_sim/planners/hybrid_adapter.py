@@ -117,7 +117,9 @@ class HybridCorePlanner:
             parameters (over :data:`JACKAL_DIFF_DRIVE_PARAMS`, as the ``dwa`` planner), ``model``
             and ``sim_period`` (see :data:`ADAPTER_KEYS`), in one mapping.
         mode: "hybrid" (the paper's switching) or "sac" (SAC always drives).
-        source: answers SAC queries; default: an in-process source on the ``model`` parameter.
+        source: answers SAC queries, called as ``source(costs, resolution, origin, pose, goal, velocity, stamp=t)``
+            with the simulated time ``t`` of the cycle and returning a service reply; default: an in-process
+            source (one per planner, so one frame history per run) on the ``model`` parameter.
 
     Raises:
         PlannerUnavailable: ``hlp_core`` cannot be imported.
@@ -142,6 +144,7 @@ class HybridCorePlanner:
             model = adapter.get("model")
             source = InProcessSacSource(_policy(str(Path(model)) if model else ""))
         self.source = source
+        self._now = 0.0
         try:
             self._planner = core.HybridPlanner(
                 hybrid,
@@ -173,6 +176,7 @@ class HybridCorePlanner:
             request["pose"],
             request["goal"],
             (v[0], v[2]),
+            stamp=self._now,
         )
         if not reply.success:
             raise self._core.SacRejected(reply.error_message)
@@ -191,6 +195,8 @@ class HybridCorePlanner:
         """One hybrid cycle on the simulator's costmap; ``info["mode"]`` names who drove."""
         cm = inp.costmap
         self._planner.set_costmap(np.ascontiguousarray(cm.costs, dtype=np.uint8), cm.resolution, cm.origin_x, cm.origin_y)
+        # The simulated time stamps SAC's request, so a polar-v2 model's earlier frames are 0.2 s of simulated time apart.
+        self._now = float(inp.time)
         decision = self._planner.compute(pose=tuple(inp.pose), velocity=(inp.velocity[0], 0.0, inp.velocity[1]), now=inp.time)
         vx, _vy, vth = decision["command"]
         return PlannerOutput(float(vx), float(vth), cycle_info(decision))

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 import yaml
 
@@ -109,9 +110,11 @@ class RefusingSource:
 
     def __init__(self) -> None:
         self.calls = 0
+        self.stamps: list[float] = []
 
-    def __call__(self, costs, resolution, origin, pose, goal, velocity) -> CommandReply:
+    def __call__(self, costs, resolution, origin, pose, goal, velocity, stamp=0.0) -> CommandReply:
         self.calls += 1
+        self.stamps.append(stamp)
         return CommandReply(False, "model offline for maintenance", 0.0, 0.0, 0.0, "none")
 
 
@@ -122,6 +125,8 @@ def test_refused_sac_stops_the_sac_planner_and_says_why(tmp_path: Path) -> None:
     assert result.outcome == "timeout"
     infos = result.trace.infos
     assert source.calls == len(infos) > 10
+    # Each query is stamped with the simulated time of its cycle (polar-v2 models keep frames by it).
+    np.testing.assert_allclose(np.diff(source.stamps), 0.2, atol=1e-9)
     assert all(info["mode"] == "stop" and info["reason"] == "sac_fallback" for info in infos)
     assert all(info["sac_status"] == "rejected" and "model offline for maintenance" in info["sac_message"] for info in infos)
     assert run_metrics(result)["distance"] < 0.01
