@@ -153,6 +153,7 @@ class SacPlannerEnv(gym.Env):
         self._static_occupancy: np.ndarray | None = None
         self.movers = np.zeros((0, 5))
         """Moving discs now, one row (x, y, vx, vy, radius) each."""
+        self._held_for = np.zeros(0)
         self.pose = np.zeros(3)
         self.velocity = np.zeros(2)
         self.steps = 0
@@ -197,6 +198,7 @@ class SacPlannerEnv(gym.Env):
         self.scenario = scenario
         self._static_occupancy = scenario.lethal.astype(np.float32)
         self.movers = np.array([[m.x, m.y, m.vx, m.vy, m.radius] for m in scenario.movers], dtype=np.float64).reshape(-1, 5)
+        self._held_for = np.zeros(len(self.movers))
         self._draw_movers()
         self.pose = np.array(scenario.start, dtype=np.float64)
         self.velocity = np.array(velocity, dtype=np.float64)
@@ -230,15 +232,30 @@ class SacPlannerEnv(gym.Env):
         return np.array(limit_velocity(tuple(self.velocity), tuple(command), self.config.limits, self.config.control_period))
 
     def _advance_movers(self, x: float, y: float, dt: float) -> None:
-        """Move the discs by ``dt``, holding those whose step would walk them into the robot at (x, y)."""
+        """Move the discs by ``dt``, holding those whose step would walk them into the robot at (x, y); a disc held
+        for longer than moving_yield_patience steps aside until its line passes the robot at a distance."""
+        p = self.config.scenario
         old = self.movers[:, 0:2]
-        new = old + self.movers[:, 2:4] * dt
-        gap = self.config.scenario.moving_yield_gap
-        if gap >= 0.0:
-            d_old = np.hypot(old[:, 0] - x, old[:, 1] - y)
-            d_new = np.hypot(new[:, 0] - x, new[:, 1] - y)
-            hold = (d_new < d_old) & (d_new < self.config.scenario.robot_radius + self.movers[:, 4] + gap)
+        step = self.movers[:, 2:4] * dt
+        new = old + step
+        if p.moving_yield_gap >= 0.0:
+            to_robot = np.array([x, y]) - old
+            d_old = np.hypot(to_robot[:, 0], to_robot[:, 1])
+            d_new = np.hypot(x - new[:, 0], y - new[:, 1])
+            reach = p.robot_radius + self.movers[:, 4] + p.moving_yield_gap
+            norm = np.hypot(step[:, 0], step[:, 1])
+            safe = np.maximum(norm, 1e-12)
+            lateral = np.where(norm > 0.0, np.abs(step[:, 0] * to_robot[:, 1] - step[:, 1] * to_robot[:, 0]) / safe, d_old)
+            in_the_way = (d_new < d_old) & (lateral < reach)
+            hold = in_the_way & (d_new < reach)
+            self._held_for = np.where(hold, self._held_for + dt, np.where(in_the_way, self._held_for, 0.0))
             new[hold] = old[hold]
+            aside = hold & (self._held_for > p.moving_yield_patience)
+            if aside.any():
+                side = np.stack([-step[aside, 1], step[aside, 0]], axis=1) / safe[aside, None]
+                towards = np.sum(side * to_robot[aside], axis=1) > 0.0
+                side[towards] *= -1.0
+                new[aside] += side * p.moving_sidestep_speed * dt
         self.movers[:, 0:2] = new
 
     def _integrate(self) -> bool:

@@ -53,6 +53,9 @@ class ScenarioParams:
         moving_yield_gap: moving discs are people, who do not walk into a robot: a disc stands still for a substep
             whenever that step would bring it nearer to the robot and its edge within this gap (m) of the robot's
             edge, and walks on once the robot has made room. Negative: discs move whatever the robot does.
+        moving_yield_patience: a disc held this long (s) steps aside: it moves at right angles to its velocity, away
+            from the robot, at moving_sidestep_speed until it can pass, and goes on along the shifted line.
+        moving_sidestep_speed: speed (m/s) of that sideways step.
     """
 
     world_size: float = 12.8
@@ -78,6 +81,8 @@ class ScenarioParams:
     moving_crossing_time_max: float = 6.0
     moving_start_clearance: float = 0.5
     moving_yield_gap: float = 0.1
+    moving_yield_patience: float = 1.0
+    moving_sidestep_speed: float = 0.5
 
 
 @dataclass(frozen=True)

@@ -102,8 +102,8 @@ class TrainOptions:
         output_dir: folder for logs, checkpoints and actors.
         save_replay: store the replay buffer beside the checkpoint so resume continues exactly.
         progress: show a tqdm progress bar.
-        init_from: exported model (``.pt`` with its card) whose encoder and actor start the run ('' starts from
-            random weights). A ``polar-v1`` model can start a ``polar-v2`` run: its cost and goal channels keep
+        init_from: exported model (``.pt`` with its card), or an actor saved by a training run (``best_actor.pt``,
+            ``final_actor.pt``), whose encoder and actor start the run ('' starts from random weights). A ``polar-v1`` model can start a ``polar-v2`` run: its cost and goal channels keep
             their weights and the history channels start at zero, so the new network first acts exactly as the
             old one. Encoder channels, feature size and hidden width must match.
         critic_warmup_updates: first updates (after learning_starts) that train only the Q heads, with the encoder,
@@ -421,7 +421,9 @@ class SacAgent:
         try:
             exported = torch.jit.load(str(path), map_location="cpu").state_dict()
         except (RuntimeError, OSError, ValueError) as error:
-            raise ValueError(f"init_from: cannot load the exported model {path}: {error}") from None
+            exported = saved_actor_weights(path)
+            if exported is None:
+                raise ValueError(f"init_from: cannot load the exported model {path}: {error}") from None
         encoder_state = self.critic.encoder.state_dict()
         for name, own in encoder_state.items():
             key = f"encoder.{name}"
@@ -457,6 +459,20 @@ class SacAgent:
         self.actor_optimizer.load_state_dict(state["actor_optimizer"])
         self.alpha_optimizer.load_state_dict(state["alpha_optimizer"])
         self.updates = int(state["updates"])
+
+
+def saved_actor_weights(path: Path) -> dict[str, torch.Tensor] | None:
+    """The encoder and actor weights of an actor file saved by :func:`save_actor`, keyed as in an exported model
+    (``encoder.*``, ``head.*``); None if ``path`` is not such a file."""
+    try:
+        saved = torch.load(path, map_location="cpu", weights_only=False)
+    except Exception:  # noqa: BLE001 - any unreadable file is "not an actor file"; the caller names the path
+        return None
+    if not isinstance(saved, dict) or not {"actor", "encoder"} <= saved.keys():
+        return None
+    weights = {f"encoder.{k}": v for k, v in saved["encoder"].items()}
+    weights.update({f"head.{k}": v for k, v in saved["actor"].items()})
+    return weights
 
 
 def soft_update(source: torch.nn.Module, target: torch.nn.Module, tau: float) -> None:

@@ -69,6 +69,9 @@ class HandoverParams:
             nearer to the robot and its centre within its radius + the robot's circumscribed radius + this gap (m)
             of the robot's centre; it walks on (its timetable delayed) once the robot has made room. Negative: people
             walk their timetable whatever the robot does.
+        yield_patience: a walker held this long (s) steps aside: it moves at right angles to its way, away from
+            the robot, at sidestep_speed until it can pass, and walks on along a line shifted by that much.
+        sidestep_speed: speed (m/s) of that sideways step.
     """
 
     world: WorldParams = field(default_factory=WorldParams)
@@ -84,6 +87,8 @@ class HandoverParams:
     initial_velocity_probability: float = 0.5
     substeps: int = 4
     yield_gap: float = 0.1
+    yield_patience: float = 1.0
+    sidestep_speed: float = 0.5
 
 
 class HandoverEnv(gym.Env):
@@ -179,6 +184,10 @@ class HandoverEnv(gym.Env):
         self.appeared: list[AppearingObstacle] = []
         self.walk_clock = np.zeros(len(world.walkers))
         """Each walker's own timetable time (s): the episode time less the time it stood aside for the robot."""
+        self.walk_offset = np.zeros((len(world.walkers), 2))
+        """Each walker's sideways shift (m) from its timetable's line, from stepping aside for the robot."""
+        self.held_for = np.zeros(len(world.walkers))
+        """How long (s) each walker has been standing for the robot without a break."""
         self.state = RobotState(*world.start, v=float(velocity[0]), w=float(velocity[1]))
         self.steps = 0
         self.time = 0.0
@@ -190,7 +199,7 @@ class HandoverEnv(gym.Env):
     # -- sensing -------------------------------------------------------------------------
     def discs(self) -> tuple[np.ndarray, np.ndarray]:
         """Centres (M, 2) and radii (M,) of the people and the appeared obstacles now."""
-        items = [(*w.position(t), w.radius) for w, t in zip(self.world.walkers, self.walk_clock)]
+        items = [(*self._walker_at(i, t), w.radius) for i, (w, t) in enumerate(zip(self.world.walkers, self.walk_clock))]
         items += [(a.x, a.y, a.radius) for a in self.appeared]
         if not items:
             return np.zeros((0, 2)), np.zeros(0)
@@ -254,18 +263,38 @@ class HandoverEnv(gym.Env):
                 return True
         return False
 
+    def _walker_at(self, i: int, clock: float) -> tuple[float, float]:
+        x, y = self.world.walkers[i].position(clock)
+        return x + self.walk_offset[i, 0], y + self.walk_offset[i, 1]
+
     def _advance_walkers(self, x: float, y: float, dt: float) -> None:
-        """Advance each walker's timetable by ``dt`` unless that step would walk it into the robot at (x, y)."""
-        gap = self.params.yield_gap
+        """Advance each walker by ``dt`` unless that step would walk it into the robot at (x, y); a walker held
+        for longer than yield_patience steps aside until its line passes the robot at a distance."""
+        p = self.params
         for i, walker in enumerate(self.world.walkers):
             later = self.walk_clock[i] + dt
-            if gap >= 0.0:
-                old = walker.position(self.walk_clock[i])
-                new = walker.position(later)
-                d_old = math.hypot(old[0] - x, old[1] - y)
-                d_new = math.hypot(new[0] - x, new[1] - y)
-                if d_new < d_old and d_new < walker.radius + self.circumscribed + gap:
-                    continue
+            if p.yield_gap >= 0.0:
+                old = self._walker_at(i, self.walk_clock[i])
+                new = self._walker_at(i, later)
+                wx, wy = new[0] - old[0], new[1] - old[1]
+                rx, ry = x - old[0], y - old[1]
+                d_old = math.hypot(rx, ry)
+                d_new = math.hypot(x - new[0], y - new[1])
+                reach = walker.radius + self.circumscribed + p.yield_gap
+                norm = math.hypot(wx, wy)
+                lateral = abs(wx * ry - wy * rx) / norm if norm > 0.0 else d_old
+                if d_new < d_old and lateral < reach:
+                    if d_new < reach:
+                        self.held_for[i] += dt
+                        if self.held_for[i] > p.yield_patience:
+                            # At right angles to its way, away from the robot.
+                            side = (-wy / norm, wx / norm)
+                            if side[0] * rx + side[1] * ry > 0.0:
+                                side = (-side[0], -side[1])
+                            self.walk_offset[i] += np.multiply(side, p.sidestep_speed * dt)
+                        continue
+                else:
+                    self.held_for[i] = 0.0
             self.walk_clock[i] = later
 
     def _appear(self) -> None:

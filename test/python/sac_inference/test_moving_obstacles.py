@@ -76,23 +76,32 @@ def test_disc_that_does_not_yield_running_into_a_standing_robot_is_a_collision()
     assert reward < -DEFAULT.reward.r_max + 0.6
 
 
-def test_disc_stops_short_of_a_standing_robot_and_walks_on_when_it_leaves() -> None:
+def test_disc_stops_short_of_a_standing_robot_then_steps_aside_and_passes() -> None:
     env = env_with((MovingDisc(5.4, 6.4, 0.8, 0.0, 0.2),))
-    for _ in range(10):
+    scenario = DEFAULT.scenario
+    for _ in range(5):  # 1 s: it reaches the gap at about 0.7 s and stands there
         _, _, terminated, _, _ = env.step(STOP)
         assert not terminated
-    gap = env.pose[0] - env.movers[0, 0] - 0.2 - DEFAULT.scenario.robot_radius
+    gap = env.pose[0] - env.movers[0, 0] - 0.2 - scenario.robot_radius
     # It stops at the last substep (0.8 m/s x 0.05 s) that keeps it outside the gap.
     step = 0.8 * DEFAULT.control_period / DEFAULT.integration_substeps
-    assert DEFAULT.scenario.moving_yield_gap <= gap <= DEFAULT.scenario.moving_yield_gap + step + 1e-9
-    held = env.movers[0, 0]
-    env.step(STOP)
-    assert env.movers[0, 0] == held
-    # Turned away, the robot drives off along +x at the disc's speed or less; the disc follows again.
-    back = ((np.array([0.5, 0.0], dtype=np.float32) - LIMITS.action_bias()) / LIMITS.action_scale()).astype(np.float32)
-    for _ in range(5):
-        env.step(back)
-    assert env.movers[0, 0] > held + 0.1
+    assert scenario.moving_yield_gap <= gap <= scenario.moving_yield_gap + step + 1e-9
+    assert env.movers[0, 1] == 6.4
+    # After moving_yield_patience it steps aside (the robot stands on its line: either side) and passes.
+    for _ in range(40):
+        _, _, terminated, _, _ = env.step(STOP)
+        assert not terminated
+    assert env.movers[0, 0] > env.pose[0] + 1.0
+    assert abs(env.movers[0, 1] - 6.4) >= scenario.robot_radius + 0.2 + scenario.moving_yield_gap - 0.05
+
+
+def test_disc_that_would_pass_close_beside_the_robot_steps_away_from_it() -> None:
+    env = env_with((MovingDisc(5.4, 6.6, 0.8, 0.0, 0.2),))
+    for _ in range(30):
+        _, _, terminated, _, _ = env.step(STOP)
+        assert not terminated
+    assert env.movers[0, 0] > env.pose[0] + 1.0
+    assert env.movers[0, 1] > 6.6  # it stepped to the side away from the robot
 
 
 def test_robot_driving_into_a_yielding_disc_is_still_a_collision() -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -307,3 +308,16 @@ def test_critic_warmup_trains_only_the_q_heads(random_model: Path) -> None:
     assert not torch.equal(frozen["actor.net.0.weight"], agent.actor.net[0].weight)
     with pytest.raises(ValueError, match="critic_warmup_updates"):
         TrainOptions(critic_warmup_updates=-1)
+
+
+def test_a_run_can_start_from_an_actor_saved_by_another_run(tmp_path: Path) -> None:
+    train(smoke_options(tmp_path / "first", 150))
+    saved = tmp_path / "first" / "final_actor.pt"
+    options = dataclasses.replace(smoke_options(tmp_path / "second", 0), init_from=str(saved))
+    agent = SacAgent(options, EnvConfig().polar.image_shape)
+    agent.initialise_from_export(saved)
+    first = torch.load(saved, weights_only=False)
+    for name, value in first["actor"].items():
+        assert torch.equal(agent.actor.state_dict()[name], value), name
+    for name, value in first["encoder"].items():
+        assert torch.equal(agent.critic.encoder.state_dict()[name], value), name

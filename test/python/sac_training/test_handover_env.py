@@ -177,24 +177,25 @@ def test_proximity_penalty_counts_walls_and_people_near_the_robot() -> None:
     assert env.proximity() > near_person
 
 
-def test_a_person_walking_at_a_standing_robot_stops_short_and_walks_on_once_it_has_room() -> None:
+def test_a_person_walking_at_a_standing_robot_stops_short_then_steps_aside_and_walks_on() -> None:
     person = Walker(0.25, walk_polyline(np.array([[6.0, 6.4], [0.5, 6.4]]), 1.2, 0.0))
     env = HandoverEnv(V2)
     env.load_world(open_world([person]))
-    for _ in range(25):
+    for _ in range(12):  # 2.4 s: it walks at 1.2 m/s for about 1.9 s, then stands for the robot
         _, _, terminated, _, _ = env.step(STOP)
         assert not terminated
     centres, _ = env.discs()
     gap = centres[0, 0] - env.state.x - 0.25 - env.circumscribed
     step = 1.2 * V2.control_period / env.params.substeps
     assert env.params.yield_gap <= gap <= env.params.yield_gap + step + 1e-9
-    assert env.walk_clock[0] < env.time - 1.0  # its timetable is behind the episode clock
-    held = env.walk_clock[0]
-    # The robot backs off: the person follows on its timetable again.
-    back = ((np.array([-0.2, 0.0], dtype=np.float32) - LIMITS.action_bias()) / LIMITS.action_scale()).astype(np.float32)
-    for _ in range(5):
-        env.step(back)
-    assert env.walk_clock[0] > held
+    assert env.walk_clock[0] < env.time - 0.2  # its timetable is behind the episode clock
+    # Held longer than yield_patience, it steps aside and walks past the standing robot.
+    for _ in range(40):
+        _, _, terminated, _, _ = env.step(STOP)
+        assert not terminated
+    centres, _ = env.discs()
+    assert centres[0, 0] < env.state.x - 1.0
+    assert abs(centres[0, 1] - 6.4) >= 0.25 + env.circumscribed + env.params.yield_gap - 0.05
 
 
 def test_people_that_do_not_yield_walk_into_a_standing_robot() -> None:
