@@ -4,8 +4,10 @@ Both figures have one panel (column) per planner, so every planner's runs stay r
 
 * Fig. 3 (``plot_trajectories``): the map in grey, each run's path coloured by linear speed on
   one shared scale, a thin black underlay along the stretches where the learned planner (a mode
-  containing "sac" or "learned") drove, red crosses at collisions, the people's tracks in grey,
-  the start (green) and the goal (star).
+  containing "sac" or "learned") drove, red crosses at collisions with the robot's footprint
+  outlined in red where it touched, the people's tracks in grey and every agent (people, the
+  static cut-out) drawn to scale as a grey disc where it stood when the run ended, the start
+  (green) and the goal (star).
 * Fig. 4 (``plot_timeseries``): v, w and the nearest front obstacle (valid LiDAR returns within
   +-45 degrees of the heading) over time for one run per planner, the stretches driven by the
   learned planner shaded, a dashed red line at a collision.
@@ -23,12 +25,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
-from matplotlib.patches import Patch
+from matplotlib.patches import Circle, Patch, Polygon
 
 from nav_sim.grid import GridMap
 from nav_sim.paper_table import PAPER_PLANNERS, base_planner, planner_order
+from nav_sim.robot import transform_footprint
 from nav_sim.simulation import RunResult, RunTrace
 
 #: Mode names (substrings, lower case) that mean "the learned planner drove this cycle".
@@ -80,6 +84,42 @@ def _broken(xy: np.ndarray, max_step: float = 0.5) -> np.ndarray:
         return xy
     jumps = np.flatnonzero(np.hypot(*np.diff(xy, axis=0).T) > max_step) + 1
     return np.insert(xy.astype(np.float64), jumps, np.nan, axis=0)
+
+
+def draw_run_obstacles(ax: Axes, result: RunResult, track_alpha: float) -> list[Patch]:
+    """Draw a run's agents and collision on ``ax``: each agent's track in grey, a to-scale grey
+    disc at its last recorded position (where it stood when the run ended, or when the robot hit
+    it) when the trace knows its radius, and at a collision a red cross at the robot's origin and
+    the footprint outlined in red at the pose where it touched. Returns the patches drawn."""
+    t = result.trace
+    patches: list[Patch] = []
+    if t is not None and len(t.agents):
+        for agent in np.unique(t.agents[:, 1]):
+            rows = t.agents[t.agents[:, 1] == agent]
+            track = _broken(rows[:, 2:4])
+            ax.plot(
+                track[:, 0], track[:, 1], "-o", color="0.45", lw=5, ms=9, mew=0, alpha=track_alpha,
+                solid_capstyle="round", zorder=1,
+            )
+            k = int(agent)
+            if 0 <= k < len(t.agent_radii):
+                disc = Circle(
+                    (float(rows[-1, 2]), float(rows[-1, 3])), float(t.agent_radii[k]),
+                    facecolor="0.45", edgecolor="0.25", alpha=0.6, lw=0.8, zorder=4,
+                )
+                ax.add_patch(disc)
+                patches.append(disc)
+    if result.collision:
+        c = result.collision
+        ax.plot(c["x"], c["y"], "x", color="red", ms=11, mew=3, zorder=6)
+        if t is not None and len(t.footprint) >= 3 and "yaw" in c:
+            outline = Polygon(
+                transform_footprint(t.footprint, c["x"], c["y"], c["yaw"]), closed=True, fill=False,
+                edgecolor="red", lw=1.2, zorder=6,
+            )
+            ax.add_patch(outline)
+            patches.append(outline)
+    return patches
 
 
 def _label(planner: str) -> str:
@@ -166,14 +206,9 @@ def plot_trajectories(
         track_alpha = max(0.03, 0.16 / len(runs))  # overlapping runs darken the tracks
         for r in runs:
             t = r.trace
-            if len(t.agents):
-                any_people = True
-                for agent in np.unique(t.agents[:, 1]):
-                    track = _broken(t.agents[t.agents[:, 1] == agent][:, 2:4])
-                    ax.plot(
-                        track[:, 0], track[:, 1], "-o", color="0.45", lw=5, ms=9, mew=0, alpha=track_alpha,
-                        solid_capstyle="round", zorder=1,
-                    )
+            any_people = any_people or bool(len(t.agents))
+            any_collision = any_collision or bool(r.collision)
+            draw_run_obstacles(ax, r, track_alpha)
             xy = t.states[:, 1:3]
             segs = np.stack([xy[:-1], xy[1:]], axis=1)
             learned = learned_per_state(t)[1:]
@@ -188,9 +223,6 @@ def plot_trajectories(
             ax.plot(xy[0, 0], xy[0, 1], "o", color="lime", mec="k", ms=6, zorder=5)
             if len(t.plan):
                 ax.plot(t.plan[-1, 0], t.plan[-1, 1], "*", color="gold", mec="k", ms=13, zorder=5)
-            if r.collision:
-                any_collision = True
-                ax.plot(r.collision["x"], r.collision["y"], "x", color="red", ms=11, mew=3, zorder=6)
         outcomes = [r.outcome for r in runs]
         summary = ", ".join(f"{outcomes.count(o)} {o}" for o in ("success", "collision", "timeout", "failure") if o in outcomes)
         ax.set_title(f"{_label(planner)} ({summary})", fontsize=10)
@@ -208,9 +240,9 @@ def plot_trajectories(
     if any_learned:
         handles.append(Line2D([], [], color="k", lw=4, label="SAC drove (black underlay)"))
     if any_collision:
-        handles.append(Line2D([], [], marker="x", color="red", mew=3, ls="", label="collision"))
+        handles.append(Line2D([], [], marker="x", color="red", mew=3, ls="", label="collision (robot origin, footprint)"))
     if any_people:
-        handles.append(Line2D([], [], color="0.55", lw=5, alpha=0.35, label="people's tracks"))
+        handles.append(Line2D([], [], color="0.55", lw=5, alpha=0.35, label="people's tracks and discs"))
     fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=8, frameon=False)
     if mappable is not None:
         fig.colorbar(mappable, ax=list(grid.ravel()), label="linear speed (m/s)", shrink=0.9)

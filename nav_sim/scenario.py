@@ -8,8 +8,9 @@ description file, see :mod:`nav_sim.world_builder`, or a map_server YAML when
 ``sim`` overrides (field names of the parameter classes; the costmaps' defaults are a
 standard move_base setup, see :class:`nav_sim.costmap.CostmapParams`), and
 ``agents``: each with ``name``, ``radius``, then either ``waypoints`` + ``speed`` +
-``start_time`` or ``place_on_plan`` (fraction of the global plan's length from the start),
-plus optional ``appear_time``, ``vanish_time``, ``loop`` and ``jitter`` {start_time
+``start_time``, or ``place_on_plan`` (fraction of the global plan's length from the start),
+or ``place_on_plan_near`` [x, y] (the point of the global plan nearest to (x, y): one spot of
+the room that plans in either direction pass, whichever end the seed starts from), plus optional ``appear_time``, ``vanish_time``, ``loop`` and ``jitter`` {start_time
 (+- s), speed (+- fraction), offset [+- dx, +- dy]}. An optional ``planner_params`` maps a
 planner name to parameters that planner gets in this scenario (e.g. ``{hybrid:
 {sac_goal_rule: first_free}}``); parameters given on the command line override them.
@@ -183,7 +184,7 @@ class Scenario:
         )
         plan: np.ndarray | None = None
         for i, spec in enumerate(self.agents):
-            if "place_on_plan" in spec and plan is None:
+            if ("place_on_plan" in spec or "place_on_plan_near" in spec) and plan is None:
                 plan = Simulation(episode).plan
             episode.agents.append(self._agent(i, spec, rng, plan))
         return episode
@@ -195,11 +196,18 @@ class Scenario:
             start_time = float(spec.get("start_time", 0.0)) + rng.uniform(-1, 1) * float(jitter.get("start_time", 0.0))
             speed = float(spec.get("speed", 0.0)) * (1.0 + rng.uniform(-1, 1) * float(jitter.get("speed", 0.0)))
             offset = np.asarray(jitter.get("offset", [0.0, 0.0]), dtype=np.float64) * rng.uniform(-1, 1, size=2)
+            if "place_on_plan" in spec and "place_on_plan_near" in spec:
+                raise ValueError("give either place_on_plan or place_on_plan_near, not both")
             if "place_on_plan" in spec:
                 fraction = float(spec["place_on_plan"])
                 if not 0.0 <= fraction <= 1.0:
                     raise ValueError("place_on_plan must lie in [0, 1]")
                 waypoints = point_along(plan[:, :2], fraction * path_length(plan))[None, :]
+            elif "place_on_plan_near" in spec:
+                near = np.asarray(spec["place_on_plan_near"], dtype=np.float64)
+                if near.shape != (2,) or not np.all(np.isfinite(near)):
+                    raise ValueError(f"place_on_plan_near must be a finite [x, y], got {spec['place_on_plan_near']!r}")
+                waypoints = nearest_on_polyline(plan[:, :2], near)[None, :]
             else:
                 waypoints = np.asarray(spec["waypoints"], dtype=np.float64).reshape(-1, 2)
             return DiscAgent(
@@ -228,6 +236,18 @@ def point_along(points: np.ndarray, distance: float) -> np.ndarray:
     seg = np.hypot(*np.diff(points, axis=0).T)
     cumulative = np.concatenate([[0.0], np.cumsum(seg)])
     return np.array([np.interp(distance, cumulative, points[:, 0]), np.interp(distance, cumulative, points[:, 1])])
+
+
+def nearest_on_polyline(points: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """The point of a polyline (K >= 1, 2) nearest to ``target`` (2,)."""
+    if len(points) == 1:
+        return points[0].astype(np.float64).copy()
+    a, b = points[:-1], points[1:]
+    ab = b - a
+    length2 = np.einsum("ij,ij->i", ab, ab)
+    along = np.clip(np.einsum("ij,ij->i", target - a, ab) / np.where(length2 > 0, length2, 1.0), 0.0, 1.0)
+    foot = a + along[:, None] * ab
+    return foot[int(np.argmin(np.hypot(*(foot - target).T)))].copy()
 
 
 def load_scenario(name_or_path: str | Path) -> Scenario:

@@ -135,6 +135,9 @@ class RunTrace:
         agents: (A, 4) per scan and present agent [t, agent index, x, y].
         plan: the global plan used (the first one).
         events: (t, what) of the executive: plans, controller failures, recoveries, abort.
+        agent_radii: (N,) radius (m) of each agent by its index in ``agents``; empty when unknown
+            (a trace read from a bag, whose people are seen returns).
+        footprint: (K, 2) the robot's footprint polygon in its own frame; empty when unknown.
     """
 
     states: np.ndarray
@@ -146,6 +149,8 @@ class RunTrace:
     agents: np.ndarray
     plan: np.ndarray
     events: list[tuple[float, str]] = field(default_factory=list)
+    agent_radii: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    footprint: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
 
 
 @dataclass
@@ -545,6 +550,8 @@ class Simulation:
             agents=np.array(self._agents, dtype=np.float64).reshape(-1, 4),
             plan=self._first_plan if self._first_plan is not None else self.plan,
             events=list(self.executive.events),
+            agent_radii=np.array([a.radius for a in self.episode.agents], dtype=np.float64),
+            footprint=np.asarray(self.robot.footprint, dtype=np.float64).copy(),
         )
 
     def result(self, planner_name: str) -> RunResult:

@@ -1,14 +1,16 @@
 """C1-C4 construction, the UNIX maze, seeded variation, BARN worlds and score."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from nav_sim import barn
-from nav_sim.global_planner import path_length
-from nav_sim.scenario import load_scenario
+from nav_sim.scenario import ScenarioFormatError, load_scenario
 from nav_sim.simulation import Simulation
+
+REPO = Path(__file__).resolve().parents[3]
 
 
 def occupied(world, x, y):
@@ -51,8 +53,21 @@ def test_c1_serpentine_through_the_doorway_with_a_180_degree_turn():
     assert swapped.goal == sc.start
 
 
+def side_gaps(world, centre, radius, direction):
+    """Free width (m) between a disc and the nearest obstacle cell (a solid square) on the left
+    and on the right of ``direction``."""
+    res = world.resolution
+    my, mx = np.nonzero(world.occupied)
+    rel = np.stack([world.origin_x + (mx + 0.5) * res, world.origin_y + (my + 0.5) * res], axis=1) - centre
+    gap = np.hypot(np.maximum(np.abs(rel[:, 0]) - res / 2, 0), np.maximum(np.abs(rel[:, 1]) - res / 2, 0)) - radius
+    side = rel @ np.array([-direction[1], direction[0]])
+    return float(gap[side > 0].min()), float(gap[side < 0].min())
+
+
 def test_c2_obstacle_is_placed_on_the_global_plan_after_planning():
     sc = load_scenario("C2")
+    width = float(np.ptp(sc.robot.footprint[:, 1]))
+    places = []
     for seed in (0, 1):
         ep = sc.episode(seed)
         (agent,) = ep.agents
@@ -60,9 +75,37 @@ def test_c2_obstacle_is_placed_on_the_global_plan_after_planning():
         plan = Simulation(ep).plan
         gaps = np.hypot(plan[:, 0] - agent.waypoints[0, 0], plan[:, 1] - agent.waypoints[0, 1])
         assert gaps.min() < 0.05  # on the plan
-        k = int(np.argmin(gaps))
-        assert path_length(plan[: k + 1]) == pytest.approx(0.5 * path_length(plan), abs=0.1)
         assert not Simulation(ep).world.is_occupied_at(*agent.waypoints[0])  # unknown to the map
+        k = int(np.argmin(gaps))
+        narrow, wide = sorted(side_gaps(ep.world, agent.waypoints[0], agent.radius, plan[k + 2, :2] - plan[k - 2, :2]))
+        # The direct line is closed (the robot cannot squeeze past on the wall side), the other
+        # side leaves the robot's centre more than the inflation radius from the disc and the wall.
+        assert narrow < width
+        assert wide > 2 * sc.costmap.inflation_radius
+        places.append(agent.waypoints[0])
+    # The same spot of the room below the X's left arm, whichever end the seed starts from.
+    assert places[0] == pytest.approx(places[1], abs=0.05)
+    assert places[0] == pytest.approx([10.48, 1.87], abs=0.05)
+
+
+def test_place_on_plan_near_takes_the_nearest_point_of_the_plan(tmp_path):
+    doc = (REPO / "nav_sim" / "scenarios" / "c2.yaml").read_text()
+    world = REPO / "nav_sim" / "scenarios" / "unix_maze.yaml"
+    doc = doc.replace("world: unix_maze.yaml", f"world: {world}")
+    for near, bad in (("[10.48, 1.0]", None), ("[10.48, 1.87]\n    place_on_plan: 0.5", "not both"),
+                      ("[10.48]", "finite \\[x, y\\]"), ("[.nan, 1.0]", "finite")):
+        path = tmp_path / "c2.yaml"
+        path.write_text(doc.replace("place_on_plan_near: [10.48, 1.87]", f"place_on_plan_near: {near}"))
+        if bad:
+            with pytest.raises(ScenarioFormatError, match=bad):
+                load_scenario(path).episode(0)
+            continue
+        ep = load_scenario(path).episode(0)
+        plan = Simulation(ep).plan
+        placed = ep.agents[0].waypoints[0]
+        # On the plan, straight above the given point (the plan runs east-west there).
+        assert np.hypot(*(plan[:, :2] - placed).T).min() < 0.05
+        assert placed[0] == pytest.approx(10.48, abs=0.05) and placed[1] > 1.8
 
 
 def test_c3_pedestrian_walks_at_the_robot_then_stops():
