@@ -11,13 +11,16 @@ plugin of the same planner (:data:`nav_sim.ros_runs.PLUGINS`, or one given expli
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from nav_sim.loop_timing import LoopTiming
 from nav_sim.metrics import run_metrics
 from nav_sim.planners.registry import make_planner
 from nav_sim.scenario import load_scenario
@@ -39,10 +42,19 @@ class AgreementCriteria:
 
 
 def in_process_run(scenario: str, seed: int, planner: str, executive: str,
-                   planner_params: dict[str, Any] | None = None, time_limit: float | None = None) -> dict[str, Any]:
-    """One in-process run with the given executive ("move_base" or "controller"): outcome, time, distance."""
+                   planner_params: dict[str, Any] | None = None, time_limit: float | None = None,
+                   timing: LoopTiming | None = None) -> dict[str, Any]:
+    """One in-process run with the given executive ("move_base" or "controller"): outcome, time, distance.
+
+    ``timing`` defaults to the measured timing of the ROS path the executive stands for
+    (move_base's, or local_planner_harness's for the controller executive).
+    """
     episode = load_scenario(scenario).episode(seed)
     episode.move_base = dataclasses.replace(episode.move_base, executive=executive)
+    if timing is None:
+        timing = LoopTiming.of_ros_path("move_base" if executive == "move_base" else "harness",
+                                        episode.config.planner_rate)
+    episode.timing = timing
     if time_limit is not None:
         episode.config = dataclasses.replace(episode.config, time_limit=time_limit)
     m = run_metrics(Simulation(episode).run(make_planner(planner, planner_params or {})))
@@ -83,13 +95,13 @@ def compare(in_process: Sequence[dict[str, Any]], ros: Sequence[dict[str, Any]],
 def check(scenarios: Sequence[str], seeds: Sequence[int], planner: str, ros_run: Callable[[str, int], dict[str, Any]],
           executive: str, planner_params: dict[str, Any] | None = None, criteria: AgreementCriteria = AgreementCriteria(),
           on_run: Callable[[str, str, int, dict[str, Any]], None] | None = None,
-          time_limit: float | None = None) -> dict[str, dict[str, Any]]:
+          time_limit: float | None = None, timing: LoopTiming | None = None) -> dict[str, dict[str, Any]]:
     """Run every scenario x seed both ways; returns scenario -> comparison (with the per-run rows)."""
     out = {}
     for scenario in scenarios:
         rows_in, rows_ros = [], []
         for seed in seeds:
-            row = in_process_run(scenario, seed, planner, executive, planner_params, time_limit)
+            row = {**in_process_run(scenario, seed, planner, executive, planner_params, time_limit, timing), "seed": seed}
             rows_in.append(row)
             if on_run:
                 on_run("in_process", scenario, seed, row)
@@ -97,6 +109,7 @@ def check(scenarios: Sequence[str], seeds: Sequence[int], planner: str, ros_run:
                 ros_row = ros_run(scenario, seed)
             except Exception as exc:  # noqa: BLE001 - recorded as an error run, the check goes on
                 ros_row = {"outcome": "error", "detail": f"{type(exc).__name__}: {exc}"}
+            ros_row = {**ros_row, "seed": seed}
             rows_ros.append(ros_row)
             if on_run:
                 on_run("ros", scenario, seed, ros_row)
@@ -104,6 +117,28 @@ def check(scenarios: Sequence[str], seeds: Sequence[int], planner: str, ros_run:
         result["runs_in_process"], result["runs_ros"] = rows_in, rows_ros
         out[scenario] = result
     return out
+
+
+def recorded_ros_runs(path: Path) -> Callable[[str, int], dict[str, Any]]:
+    """The ROS side of an earlier check (its ``agreement.json``) as a ``ros_run`` for :func:`check`.
+
+    Raises:
+        ValueError: the file is not an agreement.json, or (when called) it has no run of that
+            scenario and seed.
+    """
+    try:
+        doc = json.loads(path.read_text())
+        runs = {(str(scenario), int(row["seed"])): row for scenario, r in doc.items() for row in r["runs_ros"]}
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
+        raise ValueError(f"{path}: not an agreement.json with per-seed ROS runs ({type(exc).__name__}: {exc})") from None
+
+    def ros_run(scenario: str, seed: int) -> dict[str, Any]:
+        row = runs.get((scenario, seed))
+        if row is None:
+            raise ValueError(f"{path} has no ROS run of {scenario} seed {seed}")
+        return dict(row)
+
+    return ros_run
 
 
 def agreement_markdown(results: dict[str, dict[str, Any]], ros_label: str, planner: str) -> str:

@@ -20,6 +20,7 @@ from nav_sim.agents import DiscAgent
 from nav_sim.costmap import CostmapParams, global_costmap_params
 from nav_sim.grid import GridMap
 from nav_sim.lidar import LidarParams
+from nav_sim.loop_timing import LoopTiming
 from nav_sim.move_base import MoveBaseParams
 from nav_sim.robot import RobotParams
 from nav_sim.simulation import Episode, SimConfig
@@ -250,6 +251,8 @@ def barn_episode(
         # Without a map the global costmap keeps every return it was shown (no clearing).
         global_costmap=global_costmap_params(clearing=False, footprint_clearing_enabled=False),
         move_base=MoveBaseParams(executive="controller"),
+        # BARN's figures (docs/simulator.md) were measured with the lockstep loop.
+        timing=LoopTiming.ideal(),
         config=SimConfig(
             time_limit=TIME_LIMIT,
             goal_radius=SUCCESS_RADIUS,

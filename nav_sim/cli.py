@@ -279,7 +279,8 @@ def cmd_export_map(args: argparse.Namespace) -> int:
 
 def cmd_agree(args: argparse.Namespace) -> int:
     """In-process runs against the same runs through ROS; exit status 1 when a scenario disagrees."""
-    from nav_sim.agreement import AgreementCriteria, agreement_markdown, check
+    from nav_sim.agreement import AgreementCriteria, agreement_markdown, check, recorded_ros_runs
+    from nav_sim.loop_timing import LoopTiming
     from nav_sim.ros_runs import PLUGINS, RosRunConfig, run_ros
 
     params = _parse_params(args.planner_param)
@@ -307,8 +308,12 @@ def cmd_agree(args: argparse.Namespace) -> int:
 
     signal.signal(signal.SIGTERM, stop)
     criteria = AgreementCriteria(args.success_points, args.relative)
-    results = check(args.scenario, seeds, args.planner, lambda s, k: run_ros(s, k, config, params, args.time_limit),
-                    executive, params, criteria, show, args.time_limit)
+    timing = LoopTiming.ideal() if args.timing == "ideal" else None
+    ros_run = lambda s, k: run_ros(s, k, config, params, args.time_limit)
+    if args.ros_results:
+        ros_run = recorded_ros_runs(Path(args.ros_results))
+    results = check(args.scenario, seeds, args.planner, ros_run, executive, params, criteria, show,
+                    args.time_limit, timing)
     table = agreement_markdown(results, args.ros, args.planner)
     (out / "agreement.md").write_text(table + "\n")
     (out / "agreement.json").write_text(json.dumps(results, indent=1, default=float))
@@ -431,6 +436,10 @@ def build_parser() -> argparse.ArgumentParser:
     agree.add_argument("--seed-offset", type=int, default=0)
     agree.add_argument("--rtf", type=float, default=2.0, help="the bridge's real_time_factor")
     agree.add_argument("--time-limit", type=float, default=None, help="seconds (default: the scenario's)")
+    agree.add_argument("--timing", choices=("measured", "ideal"), default="measured",
+                       help="in-process loop timing: the ROS path's measured one (default) or the lockstep loop")
+    agree.add_argument("--ros-results", default="",
+                       help="take the ROS side from an earlier agreement.json instead of running ROS")
     agree.add_argument("--success-points", type=float, default=10.0, help="allowed success difference (points)")
     agree.add_argument("--relative", type=float, default=0.10, help="allowed mean time/distance difference")
     agree.add_argument("--out", required=True)

@@ -56,6 +56,8 @@ class RosRunConfig:
         real_time_factor: the bridge's real_time_factor (simulated seconds per wall second).
         controller_frequency: control rate (Hz), the paper's 5.
         log_dir: where each run's process logs go (a temporary folder when None).
+        startup_timeout: wall seconds roscore and the loop may take to come up (a loaded machine
+            needs more than an idle one).
     """
 
     path: str = "harness"
@@ -63,6 +65,7 @@ class RosRunConfig:
     real_time_factor: float = 2.0
     controller_frequency: float = 5.0
     log_dir: Path | None = None
+    startup_timeout: float = 120.0
 
     def __post_init__(self) -> None:
 
@@ -152,7 +155,7 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
     procs: list[subprocess.Popen] = []
     try:
         procs.append(_start(["roscore", "-p", str(port)], logs / "roscore.log", env))
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + config.startup_timeout
         while not _master_up(uri):
             if time.monotonic() > deadline or procs[0].poll() is not None:
                 raise RosRunError(f"roscore did not come up (see {logs / 'roscore.log'})")

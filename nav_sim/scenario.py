@@ -6,7 +6,9 @@ description file, see :mod:`nav_sim.world_builder`, or a map_server YAML when
 (odd seeds swap them), ``noise`` {start_xy, start_yaw, lidar}, optional ``robot``,
 ``lidar``, ``local_costmap`` (``costmap`` is the same), ``global_costmap``, ``move_base`` and
 ``sim`` overrides (field names of the parameter classes; the costmaps' defaults are a
-standard move_base setup, see :class:`nav_sim.costmap.CostmapParams`), and
+standard move_base setup, see :class:`nav_sim.costmap.CostmapParams`),
+``timing`` (:class:`nav_sim.loop_timing.LoopTiming`: when the costmaps are updated and
+commands act; the default is the measured timing of move_base on the ROS bridge), and
 ``agents``: each with ``name``, ``radius``, then either ``waypoints`` + ``speed`` +
 ``start_time`` or ``place_on_plan`` (fraction of the global plan's length from the start),
 plus optional ``appear_time``, ``vanish_time``, ``loop`` and ``jitter`` {start_time
@@ -34,6 +36,7 @@ from nav_sim.costmap import CostmapParams, global_costmap_params
 from nav_sim.global_planner import path_length
 from nav_sim.grid import GridMap
 from nav_sim.lidar import LidarParams
+from nav_sim.loop_timing import LoopTiming
 from nav_sim.map_io import MapFormatError, load_map_yaml
 from nav_sim.move_base import MoveBaseParams
 from nav_sim.robot import RobotParams
@@ -134,6 +137,7 @@ class Scenario:
         global_costmap: global costmap layers and parameters.
         move_base: the executive and its options.
         sim: loop configuration.
+        timing: the ROS loop's timing within the simulated loop.
         planner_params: planner name -> parameters for that planner in this scenario.
     """
 
@@ -152,6 +156,7 @@ class Scenario:
     global_costmap: CostmapParams
     move_base: MoveBaseParams
     sim: SimConfig
+    timing: LoopTiming = dataclasses.field(default_factory=LoopTiming)
     planner_params: dict[str, dict[str, Any]] = dataclasses.field(default_factory=dict)
 
     def episode(self, seed: int) -> Episode:
@@ -179,6 +184,7 @@ class Scenario:
             global_costmap=self.global_costmap,
             move_base=self.move_base,
             config=self.sim,
+            timing=self.timing,
             meta={"swapped": swapped, "description": self.description},
         )
         plan: np.ndarray | None = None
@@ -270,6 +276,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         global_costmap=_override(CostmapParams, doc.get("global_costmap"), path, "global_costmap", global_costmap_params()),
         move_base=_override(MoveBaseParams, doc.get("move_base"), path, "move_base"),
         sim=_override(SimConfig, doc.get("sim"), path, "sim"),
+        timing=_override(LoopTiming, doc.get("timing"), path, "timing"),
         planner_params=_planner_params(doc.get("planner_params"), path),
     )
     validate_scenario(scenario)

@@ -2,12 +2,13 @@
 
 Time is ``step * dt`` with an integer step counter, so runs are exactly repeatable for a
 given episode (its seed fixes every random draw). The goal is received at t = 0, where the
-scenario clock starts. In each step: the LiDAR scans when due; at the control rate the local
-and global costmaps are updated from the latest scan and the executive (move_base's state
-machine, :mod:`nav_sim.move_base`) runs one cycle: it hands a new plan to the planner, calls
-it, replans or recovers as move_base would; a running rotate recovery commands at its own
-rate; then the robot moves one physics step, agents move, and collision, goal and time
-limit are checked.
+scenario clock starts. In each step: a command that is due takes effect; the LiDAR scans
+when due; when the costmaps' update is due (:class:`nav_sim.loop_timing.LoopTiming`) the local
+and global costmaps are updated from the latest scan that has reached them; at the control
+rate and phase the executive (move_base's state machine, :mod:`nav_sim.move_base`) runs one
+cycle: it hands a new plan to the planner, calls it, replans or recovers as move_base would; a
+running rotate recovery commands at its own rate; then the robot moves one physics step,
+agents move, and collision, goal and time limit are checked.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from nav_sim.costmap import CostmapParams, LayeredCostmap, global_costmap_params
 from nav_sim.global_planner import DijkstraParams, PlanningError, plan_path
 from nav_sim.grid import GridMap
 from nav_sim.lidar import Lidar, LidarParams, front_distance
+from nav_sim.loop_timing import LoopTiming, resolve
 from nav_sim.move_base import MoveBaseParams, footprint_blocked, make_executive
 from nav_sim.navfn import navfn_plan
 from nav_sim.planners.protocol import LocalPlanner, PlannerInput
@@ -103,6 +105,8 @@ class Episode:
         global_costmap: global costmap layers and parameters (move_base's global_costmap).
         move_base: the executive and its options.
         config: loop rates and limits.
+        timing: when the costmaps are updated and commands act within the loop (the ROS loop's
+            timing; ``LoopTiming.ideal()`` is the lockstep loop).
         meta: scenario details kept with the results (seed index, swapped start/goal, ...).
     """
 
@@ -118,6 +122,7 @@ class Episode:
     global_costmap: CostmapParams = field(default_factory=global_costmap_params)
     move_base: MoveBaseParams = field(default_factory=MoveBaseParams)
     config: SimConfig = field(default_factory=SimConfig)
+    timing: LoopTiming = field(default_factory=LoopTiming)
     meta: dict[str, Any] = field(default_factory=dict)
 
 
@@ -196,6 +201,7 @@ class Simulation:
         self.dt = 1.0 / cfg.physics_rate
         self.lidar_every = steps_per(cfg.physics_rate, episode.lidar.rate, "LiDAR")
         self.planner_every = steps_per(cfg.physics_rate, cfg.planner_rate, "planner")
+        self.timing = resolve(episode.timing, cfg.physics_rate, cfg.planner_rate, episode.seed)
         self.replan_every = (
             steps_per(cfg.physics_rate, 1.0 / cfg.replan_period, "replanning") if cfg.replan_period else 0
         )
@@ -224,8 +230,10 @@ class Simulation:
         self.step_index = 0
         self.command = (0.0, 0.0)
         self.command_time = -math.inf
+        self._due_commands: list[tuple[int, float, float]] = []
         self.scan: np.ndarray | None = None
         self.scan_pose = episode.start
+        self._recent_scans: list[tuple[int, np.ndarray, tuple[float, float, float]]] = []
         self.outcome: str | None = None
         self.message = ""
         self.collision: dict[str, Any] | None = None
@@ -299,6 +307,14 @@ class Simulation:
         self.command = (float(v), float(w))
         self.command_time = self.time
 
+    def _apply_due_commands(self) -> None:
+        """Commands whose delay has run out take effect in this step, in the order they were sent."""
+        due = [c for c in self._due_commands if c[0] <= self.step_index]
+        if due:
+            self._due_commands = [c for c in self._due_commands if c[0] > self.step_index]
+            for _step, v, w in due:
+                self.set_command(v, w)
+
     def sensor_origin(self, pose: tuple[float, float, float]) -> tuple[float, float]:
         """LiDAR position for a robot pose."""
         mx = self.episode.lidar.mount_x
@@ -311,6 +327,7 @@ class Simulation:
         centres, radii = self.agent_discs()
         self.scan = self.lidar.measure(s.x, s.y, s.yaw, centres, radii, self.rng)
         self.scan_pose = (s.x, s.y, s.yaw)
+        self._recent_scans = [*self._recent_scans[-3:], (self.step_index, self.scan, self.scan_pose)]
         if self.record:
             t = self.time
             self._front.append((t, front_distance(self.scan, self.lidar.angles)))
@@ -319,30 +336,48 @@ class Simulation:
                 self._agents.append((t, float(i), float(c[0]), float(c[1])))
         return self.scan
 
-    def scan_points(self) -> np.ndarray:
-        """Valid returns of the latest scan as (P, 2) points in the odom frame."""
-        if self.scan is None:
+    def scan_points(self, scan: np.ndarray | None = None, pose: tuple[float, float, float] | None = None) -> np.ndarray:
+        """Valid returns of a scan (default: the latest) taken at ``pose`` as (P, 2) points in the odom frame."""
+        if scan is None:
+            scan, pose = self.scan, self.scan_pose
+        if scan is None or pose is None:
             return np.zeros((0, 2))
-        valid = np.isfinite(self.scan)
-        _x, _y, yaw = self.scan_pose
-        ox, oy = self.sensor_origin(self.scan_pose)
-        r = self.scan[valid].astype(np.float64)
+        valid = np.isfinite(scan)
+        yaw = pose[2]
+        ox, oy = self.sensor_origin(pose)
+        r = scan[valid].astype(np.float64)
         a = yaw + self.lidar.angles[valid]
         return np.stack([ox + r * np.cos(a), oy + r * np.sin(a)], axis=1)
 
-    def update_costmap(self) -> Costmap:
-        """Update the local costmap from the latest scan; returns a copy for the planner."""
+    def costmap_scan(self) -> tuple[np.ndarray | None, tuple[float, float, float]]:
+        """The scan a costmap update in this step sees: the latest taken ``scan_delay`` steps ago or
+        earlier (at step 0 the first one: the costmap built while the robot waited for its goal)."""
+        latest = self.step_index - self.timing.scan_delay
+        seen = [(scan, pose) for step, scan, pose in self._recent_scans if step <= latest]
+        if seen:
+            return seen[-1]
+        if self._recent_scans:
+            return self._recent_scans[0][1], self._recent_scans[0][2]
+        return self.scan, self.scan_pose
+
+    def update_costmap(self, scan: np.ndarray | None = None, scan_pose: tuple[float, float, float] | None = None) -> Costmap:
+        """Update the local costmap from a scan (default: the latest); returns a copy for the planner."""
+        if scan is None:
+            scan, scan_pose = self.scan, self.scan_pose
         s = self.state
-        self.local_costmap.update((s.x, s.y, s.yaw), self.sensor_origin(self.scan_pose), self.scan_points())
+        self.local_costmap.update((s.x, s.y, s.yaw), self.sensor_origin(scan_pose), self.scan_points(scan, scan_pose))
         g = self.local_costmap.geometry
         return Costmap(self.local_costmap.costs.copy(), g.resolution, g.origin_x, g.origin_y)
 
-    def update_global_costmap(self) -> None:
-        """Update the global costmap's layers from the latest scan (combined when a plan needs it)."""
+    def update_global_costmap(self, scan: np.ndarray | None = None,
+                              scan_pose: tuple[float, float, float] | None = None) -> None:
+        """Update the global costmap's layers from a scan (default: the latest; combined when a plan needs it)."""
         if not self.global_costmap.params.use_obstacle_layer:
             return
+        if scan is None:
+            scan, scan_pose = self.scan, self.scan_pose
         s = self.state
-        self.global_costmap.update_layers((s.x, s.y, s.yaw), self.sensor_origin(self.scan_pose), self.scan_points())
+        self.global_costmap.update_layers((s.x, s.y, s.yaw), self.sensor_origin(scan_pose), self.scan_points(scan, scan_pose))
         self._global_stale = True
 
     def planner_input(self, costmap: Costmap) -> PlannerInput:
@@ -410,17 +445,22 @@ class Simulation:
         self._planner, self._planner_name = planner, name
         planner.reset(self.plan, self.footprint)
         executive = self.executive
+        timing = self.timing
+        cycle_at_goal = self.episode.move_base.executive == "move_base"
         while not self.done:
             k = self.step_index
+            self._apply_due_commands()
             if k % self.lidar_every == 0:
                 self.take_scan()
-            if k % self.planner_every == 0:
-                self._snapshot = self.update_costmap()
-                self.update_global_costmap()
-                if self.replan_every and k > 0 and k % self.replan_every == 0:
-                    self._replan(planner)
-                if k == 0:
-                    executive.goal_received()
+            if timing.costmap_due(k):
+                scan, scan_pose = self.costmap_scan()
+                self._snapshot = self.update_costmap(scan, scan_pose)
+                self.update_global_costmap(scan, scan_pose)
+            if self.replan_every and k > 0 and k % self.replan_every == 0:
+                self._replan(planner)
+            if k == 0:
+                executive.goal_received()
+            if timing.control_due(k, cycle_at_goal):
                 executive.cycle()
                 if executive.aborted and not self.done:
                     self.outcome = "aborted"
@@ -470,8 +510,11 @@ class Simulation:
         return self._planner_cycle(self._planner, self._planner_name, self._snapshot)
 
     def publish(self, v: float, w: float) -> None:
-        """Publish a velocity command."""
-        self.set_command(v, w)
+        """Publish a velocity command (it acts after the timing's ``command_delay``)."""
+        if self.timing.command_delay == 0:
+            self.set_command(v, w)
+        else:
+            self._due_commands.append((self.step_index + self.timing.command_delay, float(v), float(w)))
 
     def reset_costmaps(self, reset_distance: float) -> None:
         """Forget both obstacle layers outside a square of side ``reset_distance`` around the robot."""

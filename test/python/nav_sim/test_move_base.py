@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from nav_sim.loop_timing import LoopTiming
 from nav_sim.move_base import (
     CLEARING,
     CONTROLLING,
@@ -250,6 +251,7 @@ def test_in_the_simulation_move_base_controls_from_the_second_cycle_and_replans_
 
     episode = load_scenario("C4").episode(0)
     episode.config.time_limit = 3.0
+    episode.timing = LoopTiming.ideal()  # cycles on the 0.2 s marks
     planner = _scripted_planner(fail_at=1.0)
     result = Simulation(episode).run(planner)
     cycles = result.trace.cycles
@@ -269,6 +271,7 @@ def test_in_the_simulation_the_harness_loop_controls_from_the_goal_and_never_rep
     episode = load_scenario("C4").episode(0)
     episode.config.time_limit = 3.0
     episode.move_base = dataclasses.replace(episode.move_base, executive="controller")
+    episode.timing = LoopTiming.ideal()
     planner = _scripted_planner(fail_at=1.0)
     result = Simulation(episode).run(planner)
     assert result.trace.cycles[0, 0] == 0.0
@@ -285,6 +288,7 @@ def test_an_aborted_goal_ends_the_run_as_aborted():
 
     episode = load_scenario("C4").episode(0)
     episode.move_base = dataclasses.replace(episode.move_base, controller_patience=0.5, recovery_behavior_enabled=False)
+    episode.timing = LoopTiming.ideal()
     result = Simulation(episode).run(CallablePlanner(lambda inp: (0.0, 0.0, {"valid": False}), "never"))
     assert result.outcome == "aborted" and "valid control" in result.message
     assert result.time == pytest.approx(0.8)  # invalid from 0.2 s, patience out at 0.6 s, abort next cycle
