@@ -3,8 +3,8 @@ one agent (scenario C3 and C4 of the paper, pure-pursuit planner whose time is e
 
 Prints the time per component (LiDAR scan, costmap update, physics step) and the real-time
 factors; the last line is ``realtime_factor: X``: simulated seconds per second of this
-process's CPU time (the cost on one core, robust when the machine is shared), planner time
-excluded, all runs together. The wall-clock factor is printed too. Pin the process to one
+process's CPU time (the cost on one core, robust when the machine is shared), the planner's
+own CPU time excluded, all runs together. The wall-clock factor is printed too. Pin the process to one
 core for the wall figure (``taskset -c 0``):
 
     python bench/bench_sim.py [--runs 6]
@@ -48,6 +48,32 @@ def component_times(repeats: int = 200) -> dict[str, float]:
     return {k: 1e3 * float(np.mean(v)) for k, v in out.items()}
 
 
+class CpuTimedPlanner:
+    """Pure pursuit that also sums its own CPU time (wall-clock planner times overstate it on a
+    loaded machine, where the process waits for a core inside a planner call)."""
+
+    def __init__(self) -> None:
+        self.inner = PurePursuitPlanner()
+        self.name = self.inner.name
+        self.cpu = 0.0
+
+    def reset(self, plan: np.ndarray, footprint: np.ndarray) -> None:
+        """Reset the planner."""
+        self.inner.reset(plan, footprint)
+
+    def set_plan(self, plan: np.ndarray) -> None:
+        """Hand over a new plan."""
+        self.inner.set_plan(plan)
+
+    def compute(self, inp: object) -> object:
+        """One cycle, timed in CPU seconds."""
+        c0 = time.process_time()
+        try:
+            return self.inner.compute(inp)
+        finally:
+            self.cpu += time.process_time() - c0
+
+
 def main() -> int:
     """Run the benchmark and print its figures."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -65,18 +91,20 @@ def main() -> int:
         for seed in range(args.runs):
             sim = Simulation(scenario.episode(seed))
             w0, c0 = time.perf_counter(), time.process_time()
-            result = sim.run(PurePursuitPlanner())
+            planner_timed = CpuTimedPlanner()
+            result = sim.run(planner_timed)
             wall, cpu = time.perf_counter() - w0, time.process_time() - c0
-            planner = float(result.trace.compute_ms.sum()) / 1e3
+            planner = planner_timed.cpu
+            planner_wall = float(result.trace.compute_ms.sum()) / 1e3
             total_sim += result.time
-            total_wall += wall
+            total_wall += wall - planner_wall
             total_cpu += cpu
             total_planner += planner
             print(
                 f"{name} seed {seed}: {result.outcome:9s} sim {result.time:6.2f} s  cpu {cpu:6.3f} s  "
-                f"wall {wall:6.3f} s  planner {planner:6.3f} s  factor {result.time / max(cpu - planner, 1e-9):7.1f}"
+                f"wall {wall:6.3f} s  planner {planner:6.3f} s CPU  factor {result.time / max(cpu - planner, 1e-9):7.1f}"
             )
-    print(f"realtime_factor_wall_clock: {total_sim / max(total_wall - total_planner, 1e-9):.1f}")
+    print(f"realtime_factor_wall_clock: {total_sim / max(total_wall, 1e-9):.1f}")
     print(f"realtime_factor_with_planner: {total_sim / max(total_cpu, 1e-9):.1f}")
     print(f"realtime_factor: {total_sim / max(total_cpu - total_planner, 1e-9):.1f}")
     return 0

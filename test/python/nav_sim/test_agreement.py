@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from nav_sim.agreement import AgreementCriteria, agreement_markdown, check, compare, summarize
+from nav_sim.agreement import AgreementCriteria, agreement_markdown, check, compare, recorded_ros_runs, summarize
 
 
 def rows(outcomes, time=20.0, distance=8.0):
@@ -38,6 +38,61 @@ def test_the_table_names_both_sides_and_the_verdict():
     table = agreement_markdown(results, "harness", "dwa")
     assert "success in-process / harness" in table
     assert "| C3 | 1 | 100 % / 0 % |" in table and "no: success differs by -100 points" in table
+
+
+def test_recorded_ros_runs_answer_by_scenario_and_seed_and_name_what_is_missing(tmp_path):
+    import json
+
+    doc = {"C4": {"runs_ros": [{"outcome": "success", "time": 19.0, "distance": 8.7, "seed": 3}]}}
+    path = tmp_path / "agreement.json"
+    path.write_text(json.dumps(doc))
+    ros_run = recorded_ros_runs(path)
+    assert ros_run("C4", 3)["time"] == 19.0
+    with pytest.raises(ValueError, match="no ROS run of C4 seed 4"):
+        ros_run("C4", 4)
+    path.write_text(json.dumps({"C4": {"runs_ros": [{"outcome": "success"}]}}))
+    with pytest.raises(ValueError, match="not an agreement.json"):
+        recorded_ros_runs(path)
+
+
+def test_check_gives_the_in_process_side_the_ros_paths_timing(monkeypatch):
+    """The harness comparison runs in-process with the harness's timing unless told otherwise."""
+    from nav_sim import agreement
+    from nav_sim.loop_timing import LoopTiming
+
+    seen = []
+
+    def fake_run(scenario, seed, planner, executive, params, limit, timing):
+        seen.append((executive, timing))
+        return {"outcome": "success", "time": 1.0, "distance": 1.0, "recoveries": 0}
+
+    monkeypatch.setattr(agreement, "in_process_run", fake_run)
+    ros = lambda s, k: {"outcome": "success", "time": 1.0, "distance": 1.0}
+    out = check(["C4"], [0, 1], "dwa", ros, executive="controller")
+    assert out["C4"]["agree"] and [r["seed"] for r in out["C4"]["runs_ros"]] == [0, 1]
+    check(["C4"], [0], "dwa", ros, executive="controller", timing=LoopTiming.ideal())
+    assert seen[0] == ("controller", None) and seen[-1][1] == LoopTiming.ideal()
+
+
+def test_in_process_run_defaults_to_the_timing_of_the_ros_path(monkeypatch):
+    from nav_sim import agreement
+
+    timings = []
+
+    class Sim:
+        def __init__(self, episode):
+            timings.append(episode.timing)
+
+        def run(self, planner):
+            raise StopIteration
+
+    monkeypatch.setattr(agreement, "Simulation", Sim)
+    from nav_sim.loop_timing import LoopTiming
+
+    for executive in ("controller", "move_base"):
+        with pytest.raises(StopIteration):
+            agreement.in_process_run("C4", 0, "pure_pursuit", executive)
+    assert timings == [LoopTiming.of_ros_path("harness"), LoopTiming.of_ros_path("move_base")]
 
 
 def test_harness_side_agrees_with_in_process_on_c4(tmp_path):
