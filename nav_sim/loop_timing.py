@@ -44,6 +44,9 @@ class LoopTiming:
             (0.02 s: one physics step; the scan of the update's own step is not in yet).
         command_delay: a command acts this long after the cycle that computed it (rounded to
             whole physics steps).
+        start_delay: no control cycle runs before this time (s); the harness's first commands
+            come this late (its costmap is current only once the bridge publishes one after the
+            start, and it takes the plan at a cycle after that).
     """
 
     control_phase: float | str = 0.18
@@ -51,6 +54,7 @@ class LoopTiming:
     costmap_update_frequency: float = 5.0
     scan_delay: float = 0.02
     command_delay: float = 0.0
+    start_delay: float = 0.0
 
     def __post_init__(self) -> None:
         """Check the fields; raise ValueError naming a bad one."""
@@ -64,7 +68,7 @@ class LoopTiming:
         f = self.costmap_update_frequency
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not (math.isfinite(f) and f > 0):
             raise ValueError(f"LoopTiming.costmap_update_frequency must be > 0 Hz, got {f!r}")
-        for name in ("scan_delay", "command_delay"):
+        for name in ("scan_delay", "command_delay", "start_delay"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0):
                 raise ValueError(f"LoopTiming.{name} must be a time >= 0 (s), got {value!r}")
@@ -72,7 +76,8 @@ class LoopTiming:
     @classmethod
     def ideal(cls) -> LoopTiming:
         """The lockstep loop: costmap from the same step's scan right before each cycle, commands at once."""
-        return cls(control_phase=0.0, costmap_phase=0.0, costmap_update_frequency=5.0, scan_delay=0.0, command_delay=0.0)
+        return cls(control_phase=0.0, costmap_phase=0.0, costmap_update_frequency=5.0, scan_delay=0.0, command_delay=0.0,
+                   start_delay=0.0)
 
     @classmethod
     def of_ros_path(cls, path: str, planner_rate: float = 5.0) -> LoopTiming:
@@ -80,13 +85,13 @@ class LoopTiming:
 
         The harness's control timer starts with its node, so its phase against the scenario clock
         is arbitrary; the bridge publishes the costmap it computed from the scan of the same step
-        at every 0.2 s mark (at the control rate).
+        at every 0.2 s mark (at the control rate); its commands start 0.6 s after the start.
         """
         if path == "move_base":
             return cls()
         if path == "harness":
             return cls(control_phase=RANDOM, costmap_phase=0.0, costmap_update_frequency=planner_rate,
-                       scan_delay=0.0, command_delay=0.0)
+                       scan_delay=0.0, command_delay=0.0, start_delay=0.6)
         raise ValueError(f"no measured timing for ROS path {path!r}; known: {ROS_PATHS}")
 
 
@@ -101,6 +106,7 @@ class ResolvedTiming:
         costmap_phase: step offset of the costmap updates (0 <= phase < costmap_every).
         scan_delay: steps a scan needs before a costmap update can use it.
         command_delay: steps from a cycle to the step its command acts in.
+        start_delay: steps before the first control cycle may run (besides the goal's).
     """
 
     control_every: int
@@ -109,10 +115,13 @@ class ResolvedTiming:
     costmap_phase: int
     scan_delay: int
     command_delay: int
+    start_delay: int = 0
 
     def control_due(self, step: int, cycle_at_goal: bool) -> bool:
         """A control cycle runs in this step."""
-        return (step == 0 and cycle_at_goal) or (step - self.control_phase) % self.control_every == 0
+        if step == 0 and cycle_at_goal:
+            return True
+        return step >= self.start_delay and (step - self.control_phase) % self.control_every == 0
 
     def costmap_due(self, step: int) -> bool:
         """The costmaps are updated in this step (always at step 0)."""
@@ -153,4 +162,5 @@ def resolve(timing: LoopTiming, physics_rate: float, planner_rate: float, seed: 
         costmap_phase=phase(timing.costmap_phase, costmap_every, "costmap_phase", int(draws[1])),
         scan_delay=_steps(timing.scan_delay, dt),
         command_delay=_steps(timing.command_delay, dt),
+        start_delay=_steps(timing.start_delay, dt),
     )

@@ -41,7 +41,7 @@ def test_bad_timing_is_a_clear_error():
 def test_presets_of_the_ros_paths():
     assert LoopTiming.of_ros_path("move_base") == LoopTiming()
     h = LoopTiming.of_ros_path("harness")
-    assert h.control_phase == RANDOM and h.costmap_phase == 0.0 and h.scan_delay == 0.0
+    assert h.control_phase == RANDOM and h.costmap_phase == 0.0 and h.scan_delay == 0.0 and h.start_delay == 0.6
 
 
 class Recorder:
@@ -76,6 +76,13 @@ def test_move_base_cycles_at_the_goal_then_at_the_control_phase():
 def test_harness_loop_cycles_only_at_its_phase():
     _, rec, _ = _run(LoopTiming(control_phase=0.06, costmap_phase=0.0), executive="controller")
     assert [round(t, 6) for t, _x, _c in rec.cycles[:3]] == [0.06, 0.26, 0.46]
+
+
+def test_start_delay_holds_the_first_cycles_back():
+    _, rec, _ = _run(LoopTiming(control_phase=0.04, costmap_phase=0.0, start_delay=0.6), executive="controller")
+    assert [round(t, 6) for t, _x, _c in rec.cycles[:2]] == [0.64, 0.84]
+    with pytest.raises(ValueError, match="start_delay"):
+        LoopTiming(start_delay=float("nan"))
 
 
 def test_the_controller_sees_the_costmap_of_the_last_update_not_a_fresher_one():
