@@ -244,19 +244,33 @@ def cmd_barn(args: argparse.Namespace) -> int:
         raise SystemExit(f"error: --people must be >= 0, got {args.people}")
     overrides = {"known_map": True, "replan_period": None} if args.known_map else {}
     variants = [args.people] if args.people == 0 or not args.with_static else [0, args.people]
-    jobs = [
-        Job(barn_scenario(w, people), p, t, params, overrides)
-        for people in variants
-        for p in planners
-        for w in worlds
-        for t in range(args.trials)
-    ]
-    results, elapsed = _run_jobs(args, jobs, "BARN")
-    for job, r in zip(jobs, results, strict=True):
-        _, people = parse_barn_scenario(job.scenario)
-        r.scenario = barn_variant(people)
+    if args.report_every < 0:
+        raise SystemExit(f"error: --report-every must be >= 0, got {args.report_every}")
+    chunk = args.report_every or len(worlds)
     out = Path(args.out)
-    paths = write_barn_report(results, out)
+    jobs: list[Job] = []
+    results: list[RunResult] = []
+    elapsed = 0.0
+    for first in range(0, len(worlds), chunk):
+        part = worlds[first:first + chunk]
+        chunk_jobs = [
+            Job(barn_scenario(w, people), p, t, params, overrides)
+            for people in variants
+            for p in planners
+            for w in part
+            for t in range(args.trials)
+        ]
+        chunk_results, chunk_elapsed = _run_jobs(args, chunk_jobs, "BARN")
+        for job, r in zip(chunk_jobs, chunk_results, strict=True):
+            _, people = parse_barn_scenario(job.scenario)
+            r.scenario = barn_variant(people)
+        jobs += chunk_jobs
+        results += chunk_results
+        elapsed += chunk_elapsed
+        paths = write_barn_report(results, out)
+        if first + chunk < len(worlds):
+            print(f"BARN: {first + len(part)} of {len(worlds)} worlds done ({elapsed:.0f} s); "
+                  f"report so far in {paths['markdown']}", flush=True)
     print(paths["markdown"].read_text())
     print(f"{len(jobs)} runs in {elapsed:.1f} s wall time")
     plot_worlds = {}
@@ -409,6 +423,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="give the robot the world's map (the challenge does not: by default the costmaps learn from the laser)",
     )
     barn.add_argument("--out", required=True, help="output folder")
+    barn.add_argument(
+        "--report-every", type=int, default=0, metavar="N",
+        help="run the worlds in blocks of N and rewrite the BARN tables after each block (0: one block)",
+    )
     barn.add_argument("--no-plots", action="store_true")
     barn.add_argument("--quiet", action="store_true", help="no progress bar")
     barn.add_argument("--skip-unavailable", action="store_true", help="report and skip planners that cannot be created")

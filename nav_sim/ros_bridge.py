@@ -22,8 +22,30 @@ Private parameters: ``scenario`` (C1..C4, a scenario file, or ``barn:<i>``), ``s
 ``real_time_factor`` (simulated seconds per wall second; 0 runs as fast as possible),
 ``publish_costmap``, ``map_frame``, ``odom_frame``, ``base_frame``, ``laser_frame``,
 ``freeze_on_outcome`` (stop the robot when it collides or reaches the goal, default true),
-``time_limit`` (s, default 3600), ``start_trigger`` ("goal", the default: hold until the goal
-or ``~start``; "node": start with the node), ``goal_topic`` (default ``/move_base/goal``).
+``time_limit`` (s, default 3600; 0: the scenario's own), ``start_trigger`` ("goal", the default: hold until the goal
+or ``~start``; "node": start with the node; "cmd_vel": start with the first command, i.e. once
+the controller's loop runs), ``goal_topic`` (default ``/move_base/goal``), ``send_goal`` (publish
+the episode's goal once on ``/move_base_simple/goal`` when it has a subscriber, for move_base;
+default false), ``exit_on_outcome`` (shut the node down ``exit_delay`` wall seconds after the
+outcome, default false: a ``required`` bridge then ends its launch), ``exit_delay`` (default 2.0),
+``await_subscribers`` (node names that must subscribe to /odom before the world starts, e.g.
+a bag recorder; default none), ``lock_step`` (default false), ``lock_step_settle`` (wall s, default 0.05) and
+``lock_step_timeout`` (wall s, default 10).
+
+Lock-step (``~lock_step``): the simulated clock advances one control period (1 /
+``planner_rate``, 0.2 s) only after the controller's ``cmd_vel`` for the period has arrived, so
+a run through ROS is the in-process run of the same episode with the controller-only loop, step
+for step, however slow the machine. At each period's start the bridge publishes the scan (when
+due), ``~local_costmap``, /odom and tf of that instant with the clock still at the previous
+period, waits ``lock_step_settle`` wall seconds for them to be delivered, then advances /clock
+to the period's start (one jump of a whole period: a loop at the control rate, such as
+local_planner_harness's, runs exactly one cycle) and waits for the first ``cmd_vel`` after it
+(at most ``lock_step_timeout`` wall seconds; without one the robot gets zero and a warning
+names the time). The command drives the period's physics steps, published as they are computed
+(their /odom and tf ahead of the clock). ``real_time_factor`` does not apply while locked. After
+the outcome the bridge runs freely (held robot, real time). The clock steps to the end of the
+run before ``~outcome`` is sent, in both modes, so a recorder stamps the outcome with the run's
+end.
 """
 
 from __future__ import annotations
@@ -42,7 +64,7 @@ from nav_sim.batch import BatchRunner, Job
 from nav_sim.simulation import Simulation
 
 #: When the scenario clock starts: at the robot's goal (or ~start), or with the node.
-START_TRIGGERS = ("goal", "node")
+START_TRIGGERS = ("goal", "node", "cmd_vel")
 
 
 def yaw_to_quaternion(yaw: float) -> tuple[float, float, float, float]:
@@ -87,13 +109,32 @@ class SimBridge:
         if self.start_trigger not in START_TRIGGERS:
             raise ValueError(f"start_trigger must be one of {START_TRIGGERS}, got {self.start_trigger!r}")
         self.goal_topic = str(params.get("goal_topic", "/move_base/goal"))
+        self.send_goal = bool(params.get("send_goal", False))
+        self.exit_on_outcome = bool(params.get("exit_on_outcome", False))
+        self.exit_delay = float(params.get("exit_delay", 2.0))
+        self.lock_step = bool(params.get("lock_step", False))
+        self.lock_step_settle = float(params.get("lock_step_settle", 0.05))
+        self.lock_step_timeout = float(params.get("lock_step_timeout", 10.0))
+        for name in ("exit_delay", "lock_step_settle", "lock_step_timeout"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+        if self.lock_step and not self.publish_costmap:
+            raise ValueError("lock_step needs publish_costmap (the controller's cycle is paced by the costmap it gets)")
+        awaited = params.get("await_subscribers", [])
+        self.await_subscribers = [awaited] if isinstance(awaited, str) else [str(n) for n in awaited]
+        self._subscribers_ready = not self.await_subscribers
+        self.missed_commands = 0
+        self._command_arrived = threading.Event()
+        self._outcome_wall: float | None = None
         self.offset = 0.0
         self.started = threading.Event()
         self._lock = threading.Lock()
         self._pending: tuple[float, float] | None = None
         self._bad_commands = 0
         self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
-        self.odom_pub = rospy.Publisher("odom", Odometry, queue_size=10)
+        # A locked period publishes its physics steps in a burst: keep them all.
+        self.odom_pub = rospy.Publisher("odom", Odometry, queue_size=100)
         self.scan_pub = rospy.Publisher("scan", LaserScan, queue_size=5)
         self.map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
         self.plan_pub = rospy.Publisher("~plan", Path, queue_size=1, latch=True)
@@ -114,8 +155,13 @@ class SimBridge:
                 rospy.Subscriber("~start", Empty, self._on_start, queue_size=1),
                 rospy.Subscriber(self.goal_topic, rospy.AnyMsg, self._on_start, queue_size=1),
             ]
-        else:
+        elif self.start_trigger == "node":
             self.started.set()
+        self.goal_pub = None
+        if self.send_goal:
+            from geometry_msgs.msg import PoseStamped
+
+            self.goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
 
     # -- input ---------------------------------------------------------------------------
     def _on_start(self, _msg: Any) -> None:
@@ -130,6 +176,9 @@ class SimBridge:
             return
         with self._lock:
             self._pending = (v, w)
+        self._command_arrived.set()
+        if self.start_trigger == "cmd_vel" and not self.started.is_set():
+            self.started.set()
 
     # -- messages ------------------------------------------------------------------------
     def _stamp(self) -> Any:
@@ -180,12 +229,33 @@ class SimBridge:
 
     def publish_state(self) -> None:
         """/clock, /odom and tf odom->base_link for the current step."""
+        self.publish_clock()
+        self.publish_odometry()
+
+    def publish_clock(self) -> None:
+        """/clock at the current step."""
+        clock = self._msgs["Clock"]()
+        clock.clock = self._stamp()
+        self.clock_pub.publish(clock)
+
+    def publish_goal(self) -> None:
+        """The episode's goal on /move_base_simple/goal (map frame)."""
+        from geometry_msgs.msg import PoseStamped
+
+        x, y, yaw = self.sim.episode.goal
+        goal = PoseStamped()
+        goal.header.stamp = self._stamp()
+        goal.header.frame_id = self.map_frame
+        goal.pose.position.x, goal.pose.position.y = float(x), float(y)
+        q = yaw_to_quaternion(float(yaw))
+        goal.pose.orientation.z, goal.pose.orientation.w = q[2], q[3]
+        self.goal_pub.publish(goal)
+
+    def publish_odometry(self) -> None:
+        """/odom and tf odom->base_link for the current step."""
         from geometry_msgs.msg import TransformStamped
 
         stamp = self._stamp()
-        clock = self._msgs["Clock"]()
-        clock.clock = stamp
-        self.clock_pub.publish(clock)
         s = self.sim.state
         q = yaw_to_quaternion(s.yaw)
         odom = self._msgs["Odometry"]()
@@ -248,15 +318,76 @@ class SimBridge:
             self.distance += math.hypot(sim.state.x - before.x, sim.state.y - before.y)
             if sim.done and sim.outcome == "timeout" and not self.freeze_on_outcome:
                 sim.outcome = None
-        if sim.done and not self._outcome_sent:
-            self._outcome_sent = True
-            text = sim.outcome if not sim.collision else f"collision at t={sim.collision['t']:.2f} s"
-            self.outcome_pub.publish(self._msgs["String"](data=text))
-            end = sim.collision["t"] if sim.collision else sim.time
-            result = {"outcome": sim.outcome, "time": round(end, 4), "distance": round(self.distance, 4)}
-            self.result_pub.publish(self._msgs["String"](data=json.dumps(result)))
-            self.rospy.loginfo(f"nav_sim_bridge: run ended: {text}")
         self.publish_state()
+        if sim.done and not self._outcome_sent:
+            self.report_outcome()
+        self._maybe_exit()
+
+    def report_outcome(self) -> None:
+        """``~outcome`` and ``~result`` of the ended run; the clock already shows its end."""
+        sim = self.sim
+        self._outcome_sent = True
+        time.sleep(self.lock_step_settle)  # the clock of the end reaches a recorder first
+        text = sim.outcome if not sim.collision else f"collision at t={sim.collision['t']:.2f} s"
+        self.outcome_pub.publish(self._msgs["String"](data=text))
+        end = sim.collision["t"] if sim.collision else sim.time
+        result = {"outcome": sim.outcome, "time": round(end, 4), "distance": round(self.distance, 4)}
+        if self.lock_step:
+            result["missed_commands"] = self.missed_commands
+        self.result_pub.publish(self._msgs["String"](data=json.dumps(result)))
+        self.rospy.loginfo(f"nav_sim_bridge: run ended: {text}")
+        self._outcome_wall = time.monotonic()
+
+    def _maybe_exit(self) -> None:
+        if self.exit_on_outcome and self._outcome_wall is not None and time.monotonic() - self._outcome_wall >= self.exit_delay:
+            self.rospy.signal_shutdown("the run ended (exit_on_outcome)")
+
+    # -- lock-step -----------------------------------------------------------------------
+    def _await_command(self) -> tuple[float, float]:
+        """The first cmd_vel after the clock tick, or zero (with a warning) after lock_step_timeout."""
+        deadline = time.monotonic() + self.lock_step_timeout
+        while not self.rospy.is_shutdown():
+            if self._command_arrived.wait(min(0.1, max(0.0, deadline - time.monotonic()))):
+                with self._lock:
+                    pending, self._pending = self._pending, None
+                    self._command_arrived.clear()
+                if pending is not None:
+                    return pending
+            if time.monotonic() >= deadline:
+                break
+        self.missed_commands += 1
+        self.rospy.logwarn(
+            f"nav_sim_bridge: no cmd_vel within {self.lock_step_timeout:g} s (wall) for the period at t={self.sim.time:.2f} s; "
+            f"the robot gets zero ({self.missed_commands} missed)"
+        )
+        return 0.0, 0.0
+
+    def locked_period(self) -> None:
+        """One control period in lock-step (see the module doc)."""
+        sim = self.sim
+        if sim.step_index % sim.lidar_every == 0:
+            self.publish_scan(sim.take_scan())
+        self.publish_local_costmap()
+        time.sleep(self.lock_step_settle)
+        with self._lock:
+            self._pending = None
+            self._command_arrived.clear()
+        self.publish_clock()
+        command = self._await_command()
+        if self.rospy.is_shutdown():
+            return
+        sim.set_command(*command)
+        for i in range(sim.planner_every):
+            if i > 0 and sim.step_index % sim.lidar_every == 0:
+                self.publish_scan(sim.take_scan())
+            before = sim.state
+            sim.step_physics()
+            self.distance += math.hypot(sim.state.x - before.x, sim.state.y - before.y)
+            if sim.done:
+                self.publish_state()
+                self.report_outcome()
+                return
+            self.publish_odometry()
 
     def hold(self) -> None:
         """Publish the t = 0 world with a running ROS clock until the goal (or ~start) arrives."""
@@ -265,15 +396,36 @@ class SimBridge:
         centres, radii = sim.agent_discs()
         scan = sim.lidar.measure(s.x, s.y, s.yaw, centres, radii, None)  # noise-free: the run's draws stay untouched
         wall_start, k = time.monotonic(), 0
-        while not self.started.is_set() and not self.rospy.is_shutdown():
+        while not (self.started.is_set() and self._awaited_ready(k)) and not self.rospy.is_shutdown():
             if k % sim.lidar_every == 0:
                 self.publish_scan(scan)
             self.publish_state()
             k += 1
             self.offset = k * sim.dt
             self._pace(wall_start, self.offset, held=True)
+            if self.goal_pub is not None and k % sim.lidar_every == 0 and self.goal_pub.get_num_connections() > 0:
+                self.publish_goal()
+                self.goal_pub = None
         with self._lock:
             self._pending = None  # commands sent while held are not part of the run
+
+    def _awaited_ready(self, k: int) -> bool:
+        """True once every node of ``await_subscribers`` subscribes to /odom (asked every 10 held steps)."""
+        if self._subscribers_ready or k % 10:
+            return self._subscribers_ready
+        import rosgraph
+
+        odom = self.odom_pub.resolved_name
+        try:
+            _, subscriptions, _ = rosgraph.Master(self.rospy.get_name()).getSystemState()
+        except Exception:  # noqa: BLE001 - the master is busy: ask again later
+            return False
+        nodes = next((names for topic, names in subscriptions if topic == odom), [])
+        resolved = [self.rospy.resolve_name(n) for n in self.await_subscribers]
+        self._subscribers_ready = all(n in nodes for n in resolved)
+        if self._subscribers_ready:
+            self.rospy.loginfo(f"nav_sim_bridge: {', '.join(resolved)} subscribed to {odom}")
+        return self._subscribers_ready
 
     def _pace(self, wall_start: float, simulated: float, held: bool = False) -> None:
         """Sleep until ``simulated`` seconds are due; a held world without a factor runs in real time."""
@@ -292,15 +444,24 @@ class SimBridge:
         self.hold()
         if self.rospy.is_shutdown():
             return
+        if self.lock_step:
+            # The first period's clock tick lies a whole period after the last held one.
+            self.offset += (self.sim.planner_every - 1) * self.sim.dt
         self.rospy.Publisher("~start_offset", Float64, queue_size=1, latch=True).publish(Float64(self.offset))
         self.rospy.loginfo(f"nav_sim_bridge: the scenario clock starts at ROS time {self.offset:.2f} s")
         self.publish_plan()
-        self.publish_state()
+        if self.lock_step:
+            self.publish_odometry()  # the clock follows with the first period's costmap
+            while not self.rospy.is_shutdown() and not self.sim.done:
+                self.locked_period()
+            self.rospy.loginfo(f"nav_sim_bridge: lock-step ended; {self.missed_commands} periods without a command")
+        else:
+            self.publish_state()
         wall_start = time.monotonic()
         sim_start = self.sim.time
         while not self.rospy.is_shutdown():
             self.step()
-            self._pace(wall_start, self.sim.time - sim_start)
+            self._pace(wall_start, self.sim.time - sim_start, held=self.lock_step)
 
 
 def build_simulation(params: dict[str, Any]) -> Simulation:
@@ -308,7 +469,9 @@ def build_simulation(params: dict[str, Any]) -> Simulation:
     scenario = str(params.get("scenario", "C1"))
     seed = int(params.get("seed", 0))
     episode = BatchRunner().episode(Job(scenario, "pure_pursuit", seed))
-    episode.config.time_limit = float(params.get("time_limit", 3600.0))
+    limit = float(params.get("time_limit", 3600.0))
+    if limit > 0:  # 0: the scenario's own limit (90 s for C1-C4, 100 s for BARN)
+        episode.config.time_limit = limit
     return Simulation(episode)
 
 
@@ -327,7 +490,8 @@ def main(argv: list[str] | None = None) -> int:
     parse_arguments(rospy.myargv(sys.argv if argv is None else argv)[1:])
     rospy.init_node("nav_sim_bridge")
     names = ("scenario", "seed", "real_time_factor", "publish_costmap", "map_frame", "odom_frame",
-             "base_frame", "laser_frame", "freeze_on_outcome", "time_limit", "start_trigger", "goal_topic")
+             "base_frame", "laser_frame", "freeze_on_outcome", "time_limit", "start_trigger", "goal_topic",
+             "send_goal", "await_subscribers", "exit_on_outcome", "exit_delay", "lock_step", "lock_step_settle", "lock_step_timeout")
     params = {n: rospy.get_param("~" + n) for n in names if rospy.has_param("~" + n)}
     try:
         sim = build_simulation(params)

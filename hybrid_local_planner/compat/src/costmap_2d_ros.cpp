@@ -1,6 +1,8 @@
 #include <costmap_2d/costmap_2d_ros.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include <tf2/utils.h>
@@ -8,6 +10,21 @@
 
 namespace costmap_2d
 {
+namespace
+{
+// OccupancyGrid carries the resolution as float32: 0.05 arrives as 0.0500000007. The grid's
+// publisher meant the shortest decimal that rounds to that float, so read it back as that.
+double decimalResolution(float resolution)
+{
+  char text[32];
+  const auto written = std::to_chars(text, text + sizeof(text) - 1, resolution);
+  if (written.ec != std::errc())
+    return resolution;
+  *written.ptr = '\0';
+  return std::strtod(text, nullptr);
+}
+}  // namespace
+
 Costmap2DROS::Costmap2DROS(const std::string& name, tf2_ros::Buffer& tf)
   : name_(name)
   , tf_(tf)
@@ -121,12 +138,13 @@ void Costmap2DROS::costmapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg)
     return;
   }
   Costmap2D* grid = getCostmap();
+  const double resolution = decimalResolution(info.resolution);
   {
     Costmap2D::mutex_t::scoped_lock lock(*grid->getMutex());
     if (grid->getSizeInCellsX() != info.width || grid->getSizeInCellsY() != info.height ||
-        grid->getResolution() != info.resolution || grid->getOriginX() != info.origin.position.x ||
+        grid->getResolution() != resolution || grid->getOriginX() != info.origin.position.x ||
         grid->getOriginY() != info.origin.position.y)
-      grid->resizeMap(info.width, info.height, info.resolution, info.origin.position.x, info.origin.position.y);
+      grid->resizeMap(info.width, info.height, resolution, info.origin.position.x, info.origin.position.y);
     std::memcpy(grid->getCharMap(), msg->data.data(), msg->data.size());
   }
   {

@@ -1,0 +1,322 @@
+"""Scenarios x planners x seeds through ROS, each run recorded to a bag and measured from it.
+
+``python -m nav_sim.ros_batch --scenario C1 ... --planner dwa --planner hybrid --seeds 3 --out DIR``
+runs every combination with ``launch/run_scenario.launch`` (the simulator bridge, the controller,
+the planner plugin, the SAC service and a bag recorder, on simulated time; lock-step by default),
+one after the other, each with its own ROS master on a free port. It then reads every bag with
+:mod:`nav_sim.bag_metrics` and writes the same summary files as ``python -m nav_sim evaluate``
+(``summary.md`` / ``.csv`` / ``.json``, ``runs.csv``, the figures), the bags in ``DIR/bags/`` and
+each run's logs in ``DIR/logs/``. A run that does not end within its wall-clock limit, or whose bag
+cannot be read, is recorded as failed with the reason and the batch goes on.
+
+With ``--in-process`` every run is also made in-process in the same configuration (the same
+episode, planner parameters and time limit, with the controller's loop: ``executive`` controller
+for the harness, move_base's for move_base) and ``comparison.md`` / ``.csv`` list both sides'
+outcome, time, distance, speed and minimum clearance and their differences.
+
+Needs a sourced ROS environment in which the package is found (``source tools/env.sh``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import dataclasses
+import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from nav_sim.bag_metrics import DEFAULT_TOPICS, BagError, BagOptions, analyse_bag
+from nav_sim.metrics import aggregate, run_metrics
+from nav_sim.simulation import RunResult
+
+#: Planners a ROS run can drive, as in-process planner names.
+ROS_PLANNERS = ("dwa", "sac", "hybrid")
+
+#: Controllers of a ROS run.
+CONTROLLERS = ("harness", "move_base")
+
+
+@dataclass(frozen=True)
+class RosScenarioRun:
+    """One run of run_scenario.launch.
+
+    Attributes:
+        scenario: C1..C4, a scenario file, or barn:<i>.
+        planner: dwa, sac or hybrid.
+        seed: the run's seed.
+        controller: harness or move_base.
+        lock_step: the bridge's lock-step mode.
+        time_limit: simulated seconds (0: the scenario's own).
+    """
+
+    scenario: str
+    planner: str
+    seed: int
+    controller: str = "harness"
+    lock_step: bool = True
+    time_limit: float = 0.0
+
+    def __post_init__(self) -> None:
+        """Check the fields; raise ValueError naming a bad one."""
+        if self.planner not in ROS_PLANNERS:
+            raise ValueError(f"planner must be one of {ROS_PLANNERS}, got {self.planner!r}")
+        if self.controller not in CONTROLLERS:
+            raise ValueError(f"controller must be one of {CONTROLLERS}, got {self.controller!r}")
+        if not (math.isfinite(self.time_limit) and self.time_limit >= 0):
+            raise ValueError(f"time_limit must be >= 0, got {self.time_limit!r}")
+
+    @property
+    def name(self) -> str:
+        """File name stem of the run's bag and logs."""
+        return f"{Path(self.scenario).stem.replace(':', '_')}_{self.planner}_s{self.seed}"
+
+
+def bag_options(run: RosScenarioRun) -> BagOptions:
+    """How bag_metrics reads a bag of run_scenario.launch (its plan, costmap and mode topics)."""
+    topics = dict(DEFAULT_TOPICS)
+    plugin = "DWAPlannerROS" if run.planner == "dwa" else "HybridPlannerROS"
+    topics["mode"] = f"/move_base/{plugin}/mode"
+    if run.controller == "harness":
+        topics["plan"] = "/nav_sim_bridge/plan"
+        topics["costmap"] = "/nav_sim_bridge/local_costmap"
+    return BagOptions(topics=topics)
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _stop_group(proc: subprocess.Popen) -> None:
+    """SIGINT (roslaunch closes the bag), then SIGTERM, then SIGKILL to the launch's process group."""
+    for sig, wait in ((signal.SIGINT, 20.0), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+        if proc.poll() is not None:
+            break
+        try:
+            os.killpg(proc.pid, sig)
+            proc.wait(wait)
+        except (ProcessLookupError, subprocess.TimeoutExpired):
+            pass
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)  # the master and whatever the launch left
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+def _master_up(uri: str) -> bool:
+    import xmlrpc.client
+
+    try:
+        xmlrpc.client.ServerProxy(uri).getPid("/nav_sim_ros_batch")
+        return True
+    except OSError:
+        return False
+
+
+def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float) -> tuple[bool, str]:
+    """Run run_scenario.launch once (its own master on a free port); returns (ended, detail).
+
+    ``ended`` is true when the launch ended by itself (the bridge reported the outcome) within
+    ``wall_limit`` seconds and the bag exists.
+    """
+    log_dir.mkdir(parents=True, exist_ok=True)
+    bag.parent.mkdir(parents=True, exist_ok=True)
+    bag.unlink(missing_ok=True)
+    port = _free_port()
+    env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", ROS_HOME=str(log_dir))
+    cmd = [
+        "roslaunch", "--skip-log-check", "hybrid_local_planner", "run_scenario.launch",
+        f"scenario:={run.scenario}", f"seed:={run.seed}", f"planner:={run.planner}",
+        f"controller:={run.controller}", f"lock_step:={'true' if run.lock_step else 'false'}",
+        f"time_limit:={run.time_limit}", f"bag:={bag.resolve()}",
+    ]
+    deadline = time.monotonic() + wall_limit
+    with open(log_dir / "rosmaster.log", "w") as core_log, open(log_dir / "roslaunch.log", "w") as log:
+        # Our own master first: roslaunch (and roscore, itself a roslaunch) gives up on a master
+        # it starts after a few seconds, which a loaded machine can need.
+        core = subprocess.Popen(["rosmaster", "--core", "-p", str(port)], stdout=core_log, stderr=subprocess.STDOUT,
+                                stdin=subprocess.DEVNULL, env=env, start_new_session=True)
+        proc = None
+        try:
+            while not _master_up(env["ROS_MASTER_URI"]):
+                if time.monotonic() > deadline or core.poll() is not None:
+                    return False, f"rosmaster did not come up (see {log_dir / 'rosmaster.log'})"
+                time.sleep(0.5)
+            proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env,
+                                    start_new_session=True)
+            try:
+                proc.wait(max(1.0, deadline - time.monotonic()))
+                ended = True
+            except subprocess.TimeoutExpired:
+                ended = False
+        finally:
+            if proc is not None:
+                _stop_group(proc)
+            _stop_group(core)
+    if not ended:
+        return False, f"the ROS run did not end within {wall_limit:.0f} s of wall time (logs in {log_dir})"
+    if not bag.is_file():
+        return False, f"roslaunch exited with {proc.returncode} and wrote no bag (logs in {log_dir})"
+    return True, ""
+
+
+def in_process_result(run: RosScenarioRun) -> RunResult:
+    """The same run in-process: same episode and time limit, the ROS side's executive."""
+    from nav_sim.batch import BatchRunner, Job
+    from nav_sim.planners.registry import make_planner
+    from nav_sim.simulation import Simulation
+
+    runner = BatchRunner()
+    job = Job(run.scenario, run.planner, run.seed)
+    episode = runner.episode(job)
+    executive = "controller" if run.controller == "harness" else "move_base"
+    episode.move_base = dataclasses.replace(episode.move_base, executive=executive)
+    if run.time_limit > 0:
+        episode.config = dataclasses.replace(episode.config, time_limit=run.time_limit)
+    return Simulation(episode).run(make_planner(run.planner, runner.planner_params(job)), run.planner)
+
+
+def _failed(run: RosScenarioRun, message: str) -> RunResult:
+    return RunResult(scenario=Path(run.scenario).stem, planner=run.planner, seed=run.seed, outcome="failure",
+                     time=math.nan, message=message)
+
+
+#: Columns of comparison.csv: per run, both sides and the differences.
+COMPARISON_KEYS = ("time", "distance", "speed", "min_clearance")
+
+
+def comparison_row(run: RosScenarioRun, bag_m: dict[str, Any], sim_m: dict[str, Any]) -> dict[str, Any]:
+    """Both sides' outcome and metrics, the absolute and relative differences (bag - in-process)."""
+    row: dict[str, Any] = {"scenario": run.scenario, "planner": run.planner, "seed": run.seed,
+                           "outcome_bag": bag_m.get("outcome"), "outcome_in_process": sim_m.get("outcome")}
+    for key in COMPARISON_KEYS:
+        a, b = float(sim_m.get(key, math.nan)), float(bag_m.get(key, math.nan))
+        row[f"{key}_in_process"], row[f"{key}_bag"] = a, b
+        row[f"{key}_diff"] = b - a
+        row[f"{key}_rel"] = (b - a) / a if a else (0.0 if b == a else math.nan)
+    return row
+
+
+def comparison_markdown(rows: Sequence[dict[str, Any]]) -> str:
+    """The comparison as a Markdown table."""
+    lines = ["| run | outcome in-process / bag | time (s) | distance (m) | speed (m/s) | min clearance (m) |",
+             "|---|---|---:|---:|---:|---:|"]
+    for r in rows:
+        cells = []
+        for key in COMPARISON_KEYS:
+            a, b, rel = r[f"{key}_in_process"], r[f"{key}_bag"], r[f"{key}_rel"]
+            cells.append(f"{a:.4f} / {b:.4f} ({100 * rel:+.3f} %)")
+        lines.append(f"| {r['scenario']} {r['planner']} seed {r['seed']} | {r['outcome_in_process']} / {r['outcome_bag']} | "
+                     + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def run_batch(runs: Sequence[RosScenarioRun], out: Path, wall_limit: float, in_process: bool = False,
+              plots: bool = True, progress: bool = True) -> dict[str, Any]:
+    """Launch every run, analyse its bag, write the summary (and the comparison); returns what was written."""
+    from nav_sim.plots import plot_scenario_figures
+    from nav_sim.report import markdown_table, write_summary
+    from nav_sim.scenario import load_scenario
+
+    results: list[RunResult] = []
+    rows: list[dict[str, Any]] = []
+    comparisons: list[dict[str, Any]] = []
+    start = time.monotonic()
+    for k, run in enumerate(runs):
+        bag = out / "bags" / f"{run.name}.bag"
+        t0 = time.monotonic()
+        ended, detail = launch_run(run, bag, out / "logs" / run.name, wall_limit)
+        result = _failed(run, detail)
+        warnings: list[str] = []
+        if ended:
+            try:
+                analysed = analyse_bag(bag, bag_options(run), name=Path(run.scenario).stem, planner=run.planner)
+                result, warnings = analysed.result, analysed.warnings
+                result.seed = run.seed
+            except BagError as exc:
+                result = _failed(run, f"bag {bag}: {exc}")
+        m = run_metrics(result)
+        m["bag"] = str(bag)
+        m["wall_s"] = time.monotonic() - t0
+        rows.append(m)
+        results.append(result)
+        if progress:
+            print(f"[{k + 1}/{len(runs)}] {run.name}: {result.outcome} t={m.get('time', math.nan):.2f} s "
+                  f"({m['wall_s']:.0f} s wall){'; ' + result.message if result.message else ''}", flush=True)
+            for w in warnings:
+                print(f"    warning: {w}", flush=True)
+        if in_process and result.outcome != "failure":
+            comparisons.append(comparison_row(run, m, run_metrics(in_process_result(run))))
+    aggregates = aggregate(rows)
+    paths = write_summary(aggregates, rows, out, {"wall_time_s": time.monotonic() - start,
+                                                  "bags": [r["bag"] for r in rows]})
+    if plots:
+        for scenario in sorted({Path(r.scenario).stem for r in runs}):
+            ran = [r for r in results if r.scenario == scenario and r.trace is not None]
+            if ran:
+                source = next(r.scenario for r in runs if Path(r.scenario).stem == scenario)
+                plot_scenario_figures(load_scenario(source).world, ran, out, scenario)
+    written: dict[str, Any] = {"summary": paths["markdown"], "aggregates": aggregates, "rows": rows}
+    print(markdown_table(aggregates))
+    if in_process:
+        (out / "comparison.md").write_text(comparison_markdown(comparisons))
+        with (out / "comparison.csv").open("w", newline="") as fh:
+            if comparisons:
+                writer = csv.DictWriter(fh, fieldnames=list(comparisons[0]))
+                writer.writeheader()
+                writer.writerows(comparisons)
+        print(comparison_markdown(comparisons))
+        written["comparisons"] = comparisons
+    print(f"results written to {out}")
+    return written
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Argument parser of ``python -m nav_sim.ros_batch``."""
+    p = argparse.ArgumentParser(prog="python -m nav_sim.ros_batch", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--scenario", action="append", help="C1..C4, a scenario file or barn:<i> (repeatable; default C1-C4)")
+    p.add_argument("--planner", action="append", choices=ROS_PLANNERS, help="repeatable; default dwa sac hybrid")
+    p.add_argument("--seeds", type=int, default=3, help="seeds 0..N-1 per scenario and planner (default 3)")
+    p.add_argument("--seed-offset", type=int, default=0, help="first seed")
+    p.add_argument("--controller", choices=CONTROLLERS, default="harness")
+    p.add_argument("--free-running", action="store_true", help="no lock-step: the bridge runs in real time")
+    p.add_argument("--time-limit", type=float, default=0.0, help="simulated seconds per run (0: the scenario's own)")
+    p.add_argument("--run-timeout", type=float, default=900.0, help="wall seconds one run may take (default 900)")
+    p.add_argument("--in-process", action="store_true", help="also run each in-process and write comparison.md/.csv")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--no-plots", action="store_true")
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point."""
+    args = build_parser().parse_args(argv)
+    if args.seeds < 1:
+        raise SystemExit(f"error: --seeds must be >= 1, got {args.seeds}")
+    scenarios = args.scenario or ["C1", "C2", "C3", "C4"]
+    planners = args.planner or list(ROS_PLANNERS)
+    try:
+        runs = [RosScenarioRun(s, p, args.seed_offset + k, args.controller, not args.free_running, args.time_limit)
+                for s in scenarios for p in planners for k in range(args.seeds)]
+    except ValueError as exc:
+        raise SystemExit(f"error: {exc}") from None
+    found = subprocess.run(["rospack", "find", "hybrid_local_planner"], capture_output=True, text=True, check=False)
+    if found.returncode != 0:
+        raise SystemExit("error: ROS cannot find the package hybrid_local_planner; source tools/env.sh first")
+    run_batch(runs, Path(args.out), args.run_timeout, args.in_process, not args.no_plots)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
