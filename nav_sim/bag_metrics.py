@@ -344,7 +344,19 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
                      "contact_x": float(states[k, 1]), "contact_y": float(states[k, 2]), "kind": "obstacle"}
 
     # Planner cycles (the /cmd_vel instants), their modes, the front distance.
-    cmd = [c for c in data.get("cmd_vel", []) if -1e-9 <= c.t - start < end - 1e-9]
+    cmd = []
+    repeated: list[float] = []
+    for c in data.get("cmd_vel", []):
+        if -1e-9 <= c.t - start < end - 1e-9:
+            if cmd and c.t <= cmd[-1].t + 1e-9:
+                repeated.append(c.t - start)  # an unstamped message recorded at the previous one's time
+                continue
+            cmd.append(c)
+    if repeated:
+        warnings.append(
+            f"{topics['cmd_vel']}: {len(repeated)} commands recorded at the same time as the one before (first at "
+            f"t={repeated[0]:.3f} s; the recorder's clock lagged): each counts once, for smoothness and mode shares"
+        )
     if not data.get("cmd_vel"):
         warnings.append(f"{topics['cmd_vel']}: no velocity commands; smoothness and mode shares are unknown")
     cycles = []

@@ -368,7 +368,8 @@ class SimBridge:
         if sim.step_index % sim.lidar_every == 0:
             self.publish_scan(sim.take_scan())
         self.publish_local_costmap()
-        time.sleep(self.lock_step_settle)
+        # Before the first period a cycle of the held world may still be running: let its command pass.
+        time.sleep(self.lock_step_settle if sim.step_index else max(self.lock_step_settle, 1.0))
         with self._lock:
             self._pending = None
             self._command_arrived.clear()

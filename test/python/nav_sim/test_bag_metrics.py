@@ -121,3 +121,19 @@ def test_export_bag_command_writes_a_bag_the_analysis_reads(tmp_path, capsys):
     assert nav_sim_main(["export-bag", "--scenario", "C4", "--planner", "pure_pursuit", "--seed", "0", "--out", str(bag)]) == 0
     assert "C4 pure_pursuit seed 0: success" in capsys.readouterr().out
     assert analyse_bag(bag).result.outcome == "success"
+
+
+def test_commands_recorded_at_the_time_of_the_one_before_count_once(tmp_path):
+    """A recorder whose clock lags stamps an unstamped /cmd_vel with the previous one's time."""
+    from nav_sim.bag_metrics import analyse, read_bag
+
+    result, sim = run_recorded(Job("C1", "pure_pursuit", 0, {}, {"time_limit": 3.0}))
+    bag = write_run_bag(result, sim, tmp_path / "lagging_recorder.bag")
+    options = BagOptions()
+    cycles = len(analyse(read_bag(bag, options), options).result.trace.cycles)
+    data = read_bag(bag, options)
+    data["cmd_vel"][5].t = data["cmd_vel"][4].t
+    run = analyse(data, options)
+    assert len(run.result.trace.cycles) == cycles - 1
+    assert any("/cmd_vel: 1 commands recorded at the same time as the one before" in w for w in run.warnings), run.warnings
+    assert run_metrics(run.result)["time"] == pytest.approx(result.time)
