@@ -63,6 +63,12 @@ import numpy as np
 from nav_sim.batch import BatchRunner, Job
 from nav_sim.simulation import Simulation
 
+#: The node's private parameters (see the module doc).
+PARAMETERS = ("scenario", "seed", "real_time_factor", "publish_costmap", "map_frame", "odom_frame",
+              "base_frame", "laser_frame", "freeze_on_outcome", "time_limit", "start_trigger", "goal_topic",
+              "send_goal", "await_subscribers", "exit_on_outcome", "exit_delay", "lock_step", "lock_step_settle",
+              "lock_step_timeout")
+
 #: When the scenario clock starts: at the robot's goal (or ~start), or with the node.
 START_TRIGGERS = ("goal", "node", "cmd_vel")
 
@@ -490,9 +496,7 @@ def main(argv: list[str] | None = None) -> int:
 
     parse_arguments(rospy.myargv(sys.argv if argv is None else argv)[1:])
     rospy.init_node("nav_sim_bridge")
-    names = ("scenario", "seed", "real_time_factor", "publish_costmap", "map_frame", "odom_frame",
-             "base_frame", "laser_frame", "freeze_on_outcome", "time_limit", "start_trigger", "goal_topic",
-             "send_goal", "await_subscribers", "exit_on_outcome", "exit_delay", "lock_step", "lock_step_settle", "lock_step_timeout")
+    names = PARAMETERS
     params = {n: rospy.get_param("~" + n) for n in names if rospy.has_param("~" + n)}
     try:
         sim = build_simulation(params)

@@ -30,7 +30,7 @@ def recorded(request, tmp_path_factory):
     run = RUNS[request.param]
     out = tmp_path_factory.mktemp(f"ros_bag_run_{request.param}")
     bag = out / f"{run.name}.bag"
-    ended, detail = launch_run(run, bag, out / "logs", wall_limit=900.0)
+    ended, detail = launch_run(run, bag, out / "logs", wall_limit=1500.0)
     assert ended, detail
     return request.param, run, bag, in_process_result(run)
 

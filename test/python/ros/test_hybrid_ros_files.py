@@ -12,7 +12,7 @@ from hybrid_local_planner.cfg import HybridPlannerConfig
 
 REPO_ROOT = Path(__file__).resolve().parents[3]
 PLANNER_TOPICS = {"mode", "waypoints", "clearance_path", "blocked_point", "sac_goal", "global_plan", "local_plan"}
-LAUNCH_FILES = ["hybrid_sim_demo.launch", "move_base_hybrid.launch"]
+LAUNCH_FILES = ["hybrid_sim_demo.launch", "move_base_hybrid.launch", "run_scenario.launch"]
 FIND = re.compile(r"\$\(find hybrid_local_planner\)/([^\s\"]+)")
 
 
@@ -86,3 +86,13 @@ def test_move_base_launch_passes_only_arguments_the_bridge_launch_declares() -> 
     assert {"scenario", "seed", "real_time_factor", "time_limit"} <= passed
     own = {a.get("name") for a in root.findall("arg")}
     assert passed <= own
+
+
+def test_run_scenario_launch_sets_only_parameters_the_bridge_reads() -> None:
+    from nav_sim.ros_bridge import PARAMETERS
+
+    root = ET.parse(REPO_ROOT / "launch" / "run_scenario.launch").getroot()
+    bridge = next(n for n in root.iter("node") if n.get("type") == "nav_sim_bridge")
+    names = [p.get("name") for p in bridge.iter("param")] + [p.get("param") for p in bridge.iter("rosparam")]
+    assert names and set(names) <= set(PARAMETERS), set(names) - set(PARAMETERS)
+    assert "lock_step" in names and "exit_on_outcome" in names
