@@ -129,7 +129,7 @@ class SimBridge:
             raise ValueError("lock_step needs publish_costmap (the controller's cycle is paced by the costmap it gets)")
         awaited = params.get("await_subscribers", [])
         self.await_subscribers = [awaited] if isinstance(awaited, str) else [str(n) for n in awaited]
-        self._subscribers_ready = not self.await_subscribers
+        self._subscribers_ready = not self.await_subscribers and not self.lock_step
         self.missed_commands = 0
         self._command_arrived = threading.Event()
         self._outcome_wall: float | None = None
@@ -147,7 +147,9 @@ class SimBridge:
         self.outcome_pub = rospy.Publisher("~outcome", String, queue_size=1, latch=True)
         self.result_pub = rospy.Publisher("~result", String, queue_size=1, latch=True)
         self.distance = 0.0
-        self.costmap_pub = rospy.Publisher("~local_costmap", OccupancyGrid, queue_size=2) if self.publish_costmap else None
+        # Latched in lock-step: a subscriber that connects late still gets the period's grid.
+        self.costmap_pub = (rospy.Publisher("~local_costmap", OccupancyGrid, queue_size=2, latch=self.lock_step)
+                            if self.publish_costmap else None)
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         self._msgs = {"Clock": Clock, "Odometry": Odometry, "LaserScan": LaserScan, "OccupancyGrid": OccupancyGrid, "Path": Path, "String": String}
@@ -417,7 +419,8 @@ class SimBridge:
             self._pending = None  # commands sent while held are not part of the run
 
     def _awaited_ready(self, k: int) -> bool:
-        """True once every node of ``await_subscribers`` subscribes to /odom (asked every 10 held steps)."""
+        """True once every node of ``await_subscribers`` subscribes to /odom and, in lock-step,
+        every subscriber of /odom, tf, /scan and the costmap is connected (asked every 10 held steps)."""
         if self._subscribers_ready or k % 10:
             return self._subscribers_ready
         import rosgraph
@@ -427,12 +430,18 @@ class SimBridge:
             _, subscriptions, _ = rosgraph.Master(self.rospy.get_name()).getSystemState()
         except Exception:  # noqa: BLE001 - the master is busy: ask again later
             return False
-        nodes = next((names for topic, names in subscriptions if topic == odom), [])
+        subscribers = {topic: names for topic, names in subscriptions}
         resolved = [self.rospy.resolve_name(n) for n in self.await_subscribers]
-        self._subscribers_ready = all(n in nodes for n in resolved)
-        if self._subscribers_ready:
+        ready = all(n in subscribers.get(odom, []) for n in resolved)
+        if ready and self.lock_step:
+            # A message sent before a subscriber's connection is up is lost to it: the first
+            # period's costmap, odometry and tf must reach everyone who asked for them.
+            pubs = [self.odom_pub, self.scan_pub, self.costmap_pub, getattr(self.tf, "pub_tf", None)]
+            ready = all(p.get_num_connections() >= len(subscribers.get(p.resolved_name, [])) for p in pubs if p is not None)
+        self._subscribers_ready = ready
+        if ready and resolved:
             self.rospy.loginfo(f"nav_sim_bridge: {', '.join(resolved)} subscribed to {odom}")
-        return self._subscribers_ready
+        return ready
 
     def _pace(self, wall_start: float, simulated: float, held: bool = False) -> None:
         """Sleep until ``simulated`` seconds are due; a held world without a factor runs in real time."""
