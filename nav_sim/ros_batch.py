@@ -171,8 +171,10 @@ def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float)
 
 
 def in_process_result(run: RosScenarioRun) -> RunResult:
-    """The same run in-process: same episode and time limit, the ROS side's executive."""
+    """The same run in-process: same episode and time limit, the ROS side's executive, and for a lock-step
+    run the lockstep loop's timing (``LoopTiming.ideal()``: the bridge then waits for each cycle's command)."""
     from nav_sim.batch import BatchRunner, Job
+    from nav_sim.loop_timing import LoopTiming
     from nav_sim.planners.registry import make_planner
     from nav_sim.simulation import Simulation
 
@@ -183,6 +185,8 @@ def in_process_result(run: RosScenarioRun) -> RunResult:
     episode.move_base = dataclasses.replace(episode.move_base, executive=executive)
     if run.time_limit > 0:
         episode.config = dataclasses.replace(episode.config, time_limit=run.time_limit)
+    if run.lock_step:
+        episode.timing = LoopTiming.ideal()
     return Simulation(episode).run(make_planner(run.planner, runner.planner_params(job)), run.planner)
 
 
