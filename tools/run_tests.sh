@@ -46,4 +46,6 @@ extra=()
 [ "$sanitize_status" -ne 0 ] && extra+=(--extra-failure "tools/run_sanitized.sh exited with status $sanitize_status (see its output above)")
 [ "$catkin_status" -ne 0 ] && extra+=(--extra-failure "catkin run_tests exited with status $catkin_status (see $WS/run_tests.log)")
 [ "$pytest_status" -gt 1 ] && extra+=(--extra-failure "pytest exited with status $pytest_status")
+# Tests this build could not register (CMakeLists.txt writes them): listed as not run, never as passed.
+extra+=(--not-run "$WS/build/hybrid_local_planner/tests_not_run.txt")
 python "$REPO/tools/test_summary.py" "$RESULTS" "${extra[@]}"

@@ -5,7 +5,10 @@ Reads gtest, pytest and rosunit result files under the given folders. rostest wr
 wrapper file per launch (``rostest-*.xml``) that only says whether the test node ran; its
 passing cases are not counted again (the node's own ``rosunit-*.xml`` holds the real cases),
 but a failing or erroring wrapper (node crashed, timed out, never reported) counts as a failure.
-A skipped test counts as failed: every test must run.
+A skipped test counts as failed: every test must run. Tests the build could not register (a
+rostest that needs the real move_base in a build against the bundled nav stack subset) are named
+in ``--not-run`` files, one ``test: reason`` per line; they are listed and counted as not run,
+never as passed.
 
 Exit status: 0 when something ran and nothing failed, 1 otherwise.
 """
@@ -26,13 +29,15 @@ class Summary:
     passed: int = 0
     failed: list[str] = field(default_factory=list)
     unreadable: list[str] = field(default_factory=list)
+    not_run: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
         return self.passed > 0 and not self.failed and not self.unreadable
 
     def line(self) -> str:
-        return f"{self.passed} passed, {len(self.failed) + len(self.unreadable)} failed"
+        text = f"{self.passed} passed, {len(self.failed) + len(self.unreadable)} failed"
+        return text + (f", {len(self.not_run)} not run" if self.not_run else "")
 
 
 def case_outcome(case: ET.Element) -> str:
@@ -88,9 +93,22 @@ def main(argv: list[str] | None = None) -> int:
         metavar="REASON",
         help="count one more failure that left no result file (e.g. a runner that crashed)",
     )
+    parser.add_argument(
+        "--not-run",
+        action="append",
+        default=[],
+        type=Path,
+        metavar="FILE",
+        help="a file naming tests this build could not register, one 'test: reason' per line (absent: none)",
+    )
     args = parser.parse_args(argv)
     summary = summarise(args.folders)
     summary.unreadable.extend(args.extra_failure)
+    for path in args.not_run:
+        if path.is_file():
+            summary.not_run.extend(line.strip() for line in path.read_text().splitlines() if line.strip())
+    for name in summary.not_run:
+        print(f"NOT RUN: {name}")
     for name in summary.failed + summary.unreadable:
         print(f"FAILED: {name}")
     print(summary.line())

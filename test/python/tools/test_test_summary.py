@@ -64,3 +64,15 @@ def test_all_green_exits_zero(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     (tmp_path / "pytest.xml").write_text(PYTEST.replace('<skipped message="no"/>', "").replace('<error message="boom"/>', ""))
     assert test_summary.main([str(tmp_path)]) == 0
     assert capsys.readouterr().out.strip().splitlines()[-1] == "3 passed, 0 failed"
+
+
+def test_tests_the_build_could_not_register_are_listed_as_not_run(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    (tmp_path / "pytest.xml").write_text(PYTEST.replace('<skipped message="no"/>', "").replace('<error message="boom"/>', ""))
+    not_run = tmp_path / "not_run.txt"
+    not_run.write_text("test/ros/x.test: needs the real move_base\n\n")
+    assert test_summary.main([str(tmp_path), "--not-run", str(not_run)]) == 0
+    out = capsys.readouterr().out.strip().splitlines()
+    assert out[-1] == "3 passed, 0 failed, 1 not run"  # never counted as passed
+    assert "NOT RUN: test/ros/x.test: needs the real move_base" in out
+    assert test_summary.main([str(tmp_path), "--not-run", str(tmp_path / "absent.txt")]) == 0
+    assert capsys.readouterr().out.strip().splitlines()[-1] == "3 passed, 0 failed"
