@@ -204,5 +204,18 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest_gtest(test_hybrid_planner_ros test/ros/hybrid_planner_ros.test test/ros/test_hybrid_planner_ros.cpp)
     target_link_libraries(test_hybrid_planner_ros hybrid_local_planner ${catkin_LIBRARIES})
     add_rostest(test/ros/dwa_faults.test)
+    # Bags of test/bags/ (tools/record_test_bags.py) played into the hybrid planner in the harness.
+    add_rostest(test/ros/bag_playback_c2_obstacle.test)
+    add_rostest(test/ros/bag_playback_c3_pedestrian.test)
+    add_rostest(test/ros/bag_playback_barn_world.test)
+    # The same playback with the real move_base needs the navigation stack: not registered here, and
+    # listed by tools/run_tests.sh as not run (never as passed) from this file.
+    file(WRITE ${PROJECT_BINARY_DIR}/tests_not_run.txt
+      "test/ros/bag_playback_move_base.test: needs the real move_base; this build uses the bundled nav_core/costmap_2d subset\n")
+    message(STATUS "hybrid_local_planner: test/ros/bag_playback_move_base.test not registered: it needs the real move_base")
+  else()
+    # A bag played into the real move_base (navfn, costmap_2d from the bag's scans) with the hybrid planner.
+    file(REMOVE ${PROJECT_BINARY_DIR}/tests_not_run.txt)
+    add_rostest(test/ros/bag_playback_move_base.test)
   endif()
 endif()
