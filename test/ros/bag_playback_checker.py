@@ -206,6 +206,8 @@ class BagPlayback(unittest.TestCase):
                          f"{self.name}: verdicts before SAC's first turn")
         self.check_sac_turns()
         reference = float(self.meta["reference_first_sac"])
+        rospy.loginfo("%s: SAC's first turn at %s (cycle %d), obstacle on the plan at %s, reference %s", self.name,
+                      self.rel(t_sac), first.cycle, self.rel(t_obs), self.rel(reference))
         self.assertLessEqual(abs(t_sac - reference), self.reference_cycles * self.period + 0.05,
                              f"{self.name}: SAC's first turn at {self.rel(t_sac)}, the simulated hybrid's at {self.rel(reference)}")
 
@@ -238,6 +240,7 @@ class BagPlayback(unittest.TestCase):
         self.assertEqual(m.mode, "dwa")
         self.assertFalse(m.clearance_blocked)
         t_back, reference = m.header.stamp.to_sec(), float(self.meta["reference_back_to_dwa"])
+        rospy.loginfo("%s: DWA back at %s, reference %s", self.name, self.rel(t_back), self.rel(reference))
         self.assertLessEqual(abs(t_back - reference), self.reference_cycles * self.period + 0.05,
                              f"{self.name}: DWA back at {self.rel(t_back)}, the simulated hybrid at {self.rel(reference)}")
         self.check_sac_turns()
