@@ -100,7 +100,7 @@ class Playback:
                 raise AssertionError("move_base is not installed: this test needs the real navigation stack "
                                      "(CMakeLists.txt registers it only in builds against it)") from None
         rospy.wait_for_service(service, timeout=timeout)
-        state_topic = str(rospy.get_param("~host_state_topic", "/move_base/state"))
+        state_topic = str(rospy.get_param("~host_state_topic", "/move_base/state") or "")
         if state_topic:
             from std_msgs.msg import String
 
