@@ -84,6 +84,8 @@ BAGS = [
     BagSpec("c2_obstacle", "C2", 0, "the cut-out placed on the path", driver="dwa"),
     BagSpec("c3_pedestrian", "C3", 0, "the pedestrian walking at the robot"),
     BagSpec("barn_world", "barn:0", 0, "an obstacle of the BARN world first seen on the path"),
+    # The real move_base builds its costmaps once the bag's tf arrives and takes the goal after: a long lead-in.
+    BagSpec("c3_move_base", "C3", 0, "the pedestrian walking at the robot", lead=8.0),
 ]
 
 

@@ -25,7 +25,7 @@ may fall short by), ``switch_cycles`` (cycles allowed after the third blocked ve
 ``reference_cycles`` (allowed difference from the simulated hybrid's switches, cycles),
 ``costmap_after`` (grids published up to so many after the cycle may be the cycle's: move_base
 publishes its grid on its own timer), ``host`` (``harness``: the bag's plan drives the planner;
-``move_base``: the real move_base, which gets the bag's goal once the clock runs and must be
+``move_base``: the real move_base, which gets the bag's goal once it is up and must be
 installed, otherwise the test fails saying so).
 """
 
@@ -128,13 +128,16 @@ class Playback:
         time.sleep(1.5)
 
     def send_goal(self, proc: subprocess.Popen) -> None:
-        """Publish the bag's goal on /move_base_simple/goal once the bag's clock passed its start."""
+        """Publish the bag's goal on /move_base_simple/goal once move_base's action server is up."""
         from geometry_msgs.msg import PoseStamped
 
         pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
-        start = float(self.meta["window"][0])
-        while proc.poll() is None and rospy.get_rostime().to_sec() < start + 0.3 and not rospy.is_shutdown():
-            time.sleep(0.01)
+        # move_base takes goals once its costmaps are up, which needs the bag's tf: wait for its action server.
+        while proc.poll() is None and not rospy.is_shutdown():
+            if any(name == "/move_base/status" for name, _ in rospy.get_published_topics()):
+                break
+            time.sleep(0.1)
+        time.sleep(0.5)
         x, y, yaw = self.meta["goal"]
         goal = PoseStamped()
         goal.header.frame_id = "map"

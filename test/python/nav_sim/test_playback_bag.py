@@ -86,7 +86,7 @@ def test_replay_open_loop_gives_the_recorded_commands(short_run) -> None:
     assert np.allclose([[o.v, o.w] for o in outputs], recorded)
 
 
-@pytest.mark.parametrize("name", ["c2_obstacle", "c3_pedestrian", "barn_world"])
+@pytest.mark.parametrize("name", ["c2_obstacle", "c3_pedestrian", "barn_world", "c3_move_base"])
 def test_committed_bags_are_small_and_match_their_json(name: str) -> None:
     bag, meta_path = BAGS / f"{name}.bag", BAGS / f"{name}.json"
     assert bag.is_file() and meta_path.is_file(), f"re-record with tools/record_test_bags.py --only {name}"
