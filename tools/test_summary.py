@@ -36,8 +36,8 @@ class Summary:
         return self.passed > 0 and not self.failed and not self.unreadable
 
     def line(self) -> str:
-        text = f"{self.passed} passed, {len(self.failed) + len(self.unreadable)} failed"
-        return text + (f", {len(self.not_run)} not run" if self.not_run else "")
+        """The last line of a test run, exactly ``N passed, N failed`` (tests not run are listed above it)."""
+        return f"{self.passed} passed, {len(self.failed) + len(self.unreadable)} failed"
 
 
 def case_outcome(case: ET.Element) -> str:
@@ -109,6 +109,8 @@ def main(argv: list[str] | None = None) -> int:
             summary.not_run.extend(line.strip() for line in path.read_text().splitlines() if line.strip())
     for name in summary.not_run:
         print(f"NOT RUN: {name}")
+    if summary.not_run:
+        print(f"{len(summary.not_run)} not run (neither passed nor failed)")
     for name in summary.failed + summary.unreadable:
         print(f"FAILED: {name}")
     print(summary.line())

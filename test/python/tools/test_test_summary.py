@@ -72,7 +72,9 @@ def test_tests_the_build_could_not_register_are_listed_as_not_run(tmp_path: Path
     not_run.write_text("test/ros/x.test: needs the real move_base\n\n")
     assert test_summary.main([str(tmp_path), "--not-run", str(not_run)]) == 0
     out = capsys.readouterr().out.strip().splitlines()
-    assert out[-1] == "3 passed, 0 failed, 1 not run"  # never counted as passed
+    # Never counted as passed, and the last line stays exactly "N passed, N failed" (CI reads it).
+    assert out[-1] == "3 passed, 0 failed"
+    assert out[-2] == "1 not run (neither passed nor failed)"
     assert "NOT RUN: test/ros/x.test: needs the real move_base" in out
     assert test_summary.main([str(tmp_path), "--not-run", str(tmp_path / "absent.txt")]) == 0
     assert capsys.readouterr().out.strip().splitlines()[-1] == "3 passed, 0 failed"
