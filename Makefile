@@ -6,7 +6,7 @@
 #   make bench   the benchmarks (figures, not pass/fail)
 #   make sanitize  gtests + one simulator episode under AddressSanitizer/UBSan (separate build folder)
 #   make fuzz-long the fuzz tests with the long hypothesis profile (>= 10 000 cases per target)
-#   make soak    the soaks: 100 000 SAC service requests, 1000 simulator episodes (figures + verdict)
+#   make soak    the soaks: 100 000 SAC service requests, 1000 simulator episodes each with DWA and the hybrid
 .PHONY: test run reference setup bench sanitize fuzz-long soak help
 
 SEEDS ?= 10
@@ -47,4 +47,5 @@ fuzz-long: setup
 
 soak: setup
 	@bash -c 'source tools/env.sh && nice -n 10 python bench/soak_sac_service.py --requests 100000 && \
-		nice -n 10 python bench/soak_episodes.py --episodes 1000'
+		nice -n 10 python bench/soak_episodes.py --episodes 1000 && \
+		nice -n 10 python bench/soak_episodes.py --episodes 1000 --planner hybrid'
