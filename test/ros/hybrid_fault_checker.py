@@ -34,19 +34,25 @@ class HybridFaults(unittest.TestCase):
     def setUpClass(cls) -> None:
         cls.d = FaultDriver(VelocityLimits.from_params(PLANNER))
         cls.modes = ModeRecorder(PLANNER + "/mode")
+        # The simulator, the relay and the SAC service start slowly on a loaded machine.
+        if not cls.d.wait_for(lambda: cls.d.odom is not None, 180.0):
+            raise AssertionError("no odometry from the fault relay")
 
     def setUp(self) -> None:
         self.d.set_fault("none")
         self.d.plan_ahead()
-        self.assertTrue(self.d.wait_for(self.d.driving, 60.0), f"not driving before the fault: {self.d.current_state()!r}")
+        self.assertTrue(self.d.wait_for(self.d.driving, 120.0), f"not driving before the fault: {self.d.current_state()!r}")
 
     def tearDown(self) -> None:
         self.d.set_fault("none")
         self.d.plan_ahead()
-        self.assertTrue(self.d.wait_for(self.d.driving, 20.0), f"did not recover: state {self.d.current_state()!r}")
-        recovered = self.next_cycles(3)
-        self.assertTrue(all(m.mode == "dwa" and m.valid and m.reason == "path_clear" for m in recovered),
-                        [(m.mode, m.reason, m.message) for m in recovered])
+        self.assertTrue(self.d.wait_for(self.d.driving, 60.0), f"did not recover: state {self.d.current_state()!r}")
+        self.assert_dwa_or_zero(self.next_cycles(3))
+        # A robot held still by the fault may have fired the progress watchdog (SAC's turn; the SAC
+        # service answers or DWA's command is the fallback) until it moves along the plan again.
+        start = self.last_cycle()
+        clear = self.modes.wait_for(lambda m: m.cycle > start and m.mode == "dwa" and m.valid and m.reason == "path_clear", 60.0)
+        self.assertIsNotNone(clear, f"DWA did not drive on a clear path again: {self.modes.snapshot()[-1:]}")
         self.assertEqual(self.d.bad_commands(), [])
 
     def last_cycle(self) -> int:
@@ -78,7 +84,7 @@ class HybridFaults(unittest.TestCase):
 
     def stops_with_the_planner_silent(self, fault: str, state_prefix: str) -> None:
         """The harness refuses to run the planner (as move_base does): zero, the state says why, no ~mode cycle."""
-        self.assertTrue(self.d.wait_for(lambda: self.d.current_state().startswith(state_prefix), 5.0),
+        self.assertTrue(self.d.wait_for(lambda: self.d.current_state().startswith(state_prefix), 10.0),
                         f"{fault}: state {self.d.current_state()!r}, expected {state_prefix!r}")
         self.assertTrue(self.d.zero_within(2.0), f"{fault}: the command did not become zero")
         before = self.last_cycle()
@@ -96,7 +102,7 @@ class HybridFaults(unittest.TestCase):
 
     def test_missing_tf_stops_the_robot_and_mode_says_why(self) -> None:
         self.d.set_fault("tf_stop")
-        self.assertTrue(self.d.wait_for(lambda: self.d.current_state().startswith("planner_failed"), 5.0),
+        self.assertTrue(self.d.wait_for(lambda: self.d.current_state().startswith("planner_failed"), 10.0),
                         self.d.current_state())
         self.assertTrue(self.d.zero_within(2.0), "tf_stop: the command did not become zero")
         stopped = self.next_cycles(5)

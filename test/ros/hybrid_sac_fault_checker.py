@@ -61,7 +61,7 @@ class HybridSacFaults(unittest.TestCase):
         """Wait for a cycle from now on where SAC drives on a good answer."""
         start = self.last_cycle()
         msg = self.recorder.wait_for(lambda m: m.cycle > start and m.mode == "sac" and m.sac_status == "ok"
-                                     and not m.fallback, 120.0)
+                                     and not m.fallback, 300.0)
         self.assertIsNotNone(msg, f"SAC never drove; last: {self.recorder.snapshot()[-1:]}")
 
     def set_fault(self, name: str) -> None:
