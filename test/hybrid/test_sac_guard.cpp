@@ -54,6 +54,24 @@ TEST(ClampToLimits, CommandInsideTheLimitsPassesUnchanged) {
   EXPECT_DOUBLE_EQ(c.vth, -0.2);
 }
 
+TEST(ClampToLimits, InvertedForwardRangeGivesTheSlowestSpeedBetweenTheBounds) {
+  bool clamped = false;
+  VelocityLimits l = limits();
+  // max_vel_x below a reverse limit: never reverse faster than min_vel_x (found by the hybrid fuzz target:
+  // the guard gave -max_vel_trans).
+  l.min_vel_x = -0.2;
+  l.max_vel_x = -3.0;
+  l.max_vel_trans = 0.55;
+  EXPECT_DOUBLE_EQ(clampToLimits(-1.0, 0.0, {0.0, 0.0, 0.0}, l, 0.0, clamped).vx, -0.2);
+  EXPECT_DOUBLE_EQ(clampToLimits(0.4, 0.0, {0.0, 0.0, 0.0}, l, 0.0, clamped).vx, -0.2);
+  // min_vel_x above max_vel_x: never faster than max_vel_x.
+  l.min_vel_x = 0.3;
+  l.max_vel_x = 0.1;
+  EXPECT_DOUBLE_EQ(clampToLimits(0.5, 0.0, {0.0, 0.0, 0.0}, l, 0.0, clamped).vx, 0.1);
+  EXPECT_TRUE(clamped);
+  EXPECT_DOUBLE_EQ(clampToLimits(0.0, 0.0, {0.0, 0.0, 0.0}, l, 0.0, clamped).vx, 0.1);
+}
+
 TEST(Rollout, StraightIntoAnInscribedCell) {
   Grid grid(20, 20, 0.1);
   grid.set(7, 10, 253);

@@ -71,3 +71,40 @@ def _line(args: tuple[float, float, float, float, int]) -> np.ndarray:
     x, y, yaw, length, n = args
     s = np.linspace(0.0, length, n)
     return np.column_stack([x + s * math.cos(yaw), y + s * math.sin(yaw), np.full(n, yaw)])
+
+
+# Sample counts and horizons of DWAPlanner.cfg stay plausible: their product is the work of one
+# cycle, and a ten-million-sample window is slow, not wrong. Every other parameter takes any value.
+BOUNDED_DWA_PARAMETERS = {
+    "vx_samples": st.integers(-3, 12),
+    "vy_samples": st.integers(-3, 6),
+    "vth_samples": st.integers(-3, 16),
+    "sim_time": st.one_of(st.floats(0.0, 3.0), st.sampled_from([math.nan, -1.0, 0.0])),
+    "sim_granularity": st.one_of(st.floats(0.005, 0.5), st.sampled_from([math.nan, -0.1, 0.0])),
+    "angular_sim_granularity": st.one_of(st.floats(0.005, 0.5), st.sampled_from([math.nan, -0.1, 0.0])),
+}
+
+
+def table_value(row: dict, bounded: dict[str, st.SearchStrategy] | None = None) -> st.SearchStrategy:
+    """Values for one row of a bound parameter table (name, type, min, max[, choices]): mostly in range,
+    sometimes wild; a choice takes one of its names or an unknown one."""
+    if bounded and row["name"] in bounded:
+        return bounded[row["name"]]
+    if row["type"] == "bool":
+        return st.booleans()
+    if row["type"] == "int":
+        return st.integers(-5, 50)
+    if row["type"] == "choice":
+        # One draw in ten is a name that is not a choice.
+        return st.tuples(st.integers(0, 9), st.sampled_from(list(row["choices"]))).map(
+            lambda drawn: "no_such_choice" if drawn[0] == 0 else drawn[1])
+    lo, hi = row["min"], row["max"]
+    plausible = st.floats(max(lo, -5.0), min(hi, 5.0)) if lo < hi else st.just(lo)
+    return st.one_of(plausible, wild_floats(5.0))
+
+
+def parameter_dicts(table: list[dict], bounded: dict[str, st.SearchStrategy] | None = None) -> st.SearchStrategy[dict]:
+    """Dicts with any subset of the table's parameters (``restore_defaults`` left out)."""
+    return st.fixed_dictionaries(
+        {}, optional={row["name"]: table_value(row, bounded) for row in table if row["name"] != "restore_defaults"}
+    )

@@ -12,36 +12,20 @@ import pytest
 from hypothesis import event, given
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
-from strategies import SPECIAL_FLOATS, cost_grids, plans, poses, resolutions, wild_floats
+from strategies import (
+    BOUNDED_DWA_PARAMETERS,
+    SPECIAL_FLOATS,
+    cost_grids,
+    parameter_dicts,
+    plans,
+    poses,
+    resolutions,
+    wild_floats,
+)
 
 dwa_core = pytest.importorskip("dwa_core", reason="dwa_core is built by the catkin build (make setup)")
 
-TABLE = {row["name"]: row for row in dwa_core.parameter_table()}
-# Sample counts and horizons stay plausible: their product is the work of one cycle, and a
-# ten-million-sample window is slow, not wrong. Every other parameter takes any value.
-BOUNDED = {
-    "vx_samples": st.integers(-3, 12),
-    "vy_samples": st.integers(-3, 6),
-    "vth_samples": st.integers(-3, 16),
-    "sim_time": st.one_of(st.floats(0.0, 3.0), st.sampled_from([math.nan, -1.0, 0.0])),
-    "sim_granularity": st.one_of(st.floats(0.005, 0.5), st.sampled_from([math.nan, -0.1, 0.0])),
-    "angular_sim_granularity": st.one_of(st.floats(0.005, 0.5), st.sampled_from([math.nan, -0.1, 0.0])),
-}
-
-
-def _value(row: dict) -> st.SearchStrategy:
-    if row["type"] == "bool":
-        return st.booleans()
-    if row["type"] == "int":
-        return st.integers(-5, 50)
-    lo, hi = row["min"], row["max"]
-    plausible = st.floats(max(lo, -5.0), min(hi, 5.0)) if lo < hi else st.just(lo)
-    return st.one_of(plausible, wild_floats(5.0))
-
-
-PARAMS = st.fixed_dictionaries(
-    {}, optional={name: BOUNDED.get(name, _value(row)) for name, row in TABLE.items() if name != "restore_defaults"}
-)
+PARAMS = parameter_dicts(dwa_core.parameter_table(), BOUNDED_DWA_PARAMETERS)
 FOOTPRINTS = st.one_of(
     st.just(np.array([[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]])),
     st.integers(0, 6).flatmap(lambda n: hnp.arrays(np.float64, (n, 2), elements=wild_floats(0.5))),

@@ -21,7 +21,13 @@ Velocity2D clampToLimits(double linear, double angular, const Velocity2D& curren
     w = clampTo(w, current.vth - limits.acc_lim_theta * period, current.vth + limits.acc_lim_theta * period);
   }
   // The velocity limits come last: they hold even when the current velocity is already beyond them.
-  v = clampTo(v, limits.min_vel_x, limits.max_vel_x);
+  if (limits.min_vel_x <= limits.max_vel_x) {
+    v = clampTo(v, limits.min_vel_x, limits.max_vel_x);
+  } else {
+    // No speed meets both bounds: take the slowest one between them (never below min_vel_x's reverse limit
+    // when max_vel_x is even lower, never above max_vel_x when min_vel_x is higher).
+    v = clampTo(0.0, limits.max_vel_x, limits.min_vel_x);
+  }
   v = clampTo(v, -limits.max_vel_trans, limits.max_vel_trans);
   w = clampTo(w, -limits.max_vel_theta, limits.max_vel_theta);
   clamped = std::fabs(v - linear) > 1e-12 || std::fabs(w - angular) > 1e-12;

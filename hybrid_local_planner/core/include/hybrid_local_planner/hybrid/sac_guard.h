@@ -44,7 +44,8 @@ struct GuardResult {
 /**
  * Clamps a SAC command to the limits: linear to [min_vel_x, max_vel_x] and |linear| <= max_vel_trans, angular
  * to |angular| <= max_vel_theta, then both to what the acceleration limits allow within one control period
- * from the current velocity (current ± acc_lim · period).
+ * from the current velocity (current ± acc_lim · period). When max_vel_x < min_vel_x no speed meets both:
+ * linear is the speed between the two nearest zero.
  */
 Velocity2D clampToLimits(double linear, double angular, const Velocity2D& current, const VelocityLimits& limits,
                          double period, bool& clamped);
