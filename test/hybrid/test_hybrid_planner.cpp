@@ -397,6 +397,15 @@ TEST(HybridPlannerSac, SacAloneStopsWhenSacFails) {
 
 // --- Guard and watchdog in the cycle ---
 
+TEST(HybridPlannerCycles, SkippedCyclesKeepTheNumbering) {
+  HybridParameters p;
+  Rig rig(p);
+  EXPECT_EQ(rig.cycle(kRobot, kStill).cycle, 1u);
+  // An adapter that cannot read a cycle's inputs numbers it without running the core.
+  EXPECT_EQ(rig.planner->skipCycle(), 2u);
+  EXPECT_EQ(rig.cycle(kRobot, kStill).cycle, 3u);
+}
+
 TEST(HybridPlannerGuard, AbsurdAnswerIsClampedAndRolloutReplacesIt) {
   HybridParameters p;
   p.mode = PlannerMode::kSac;

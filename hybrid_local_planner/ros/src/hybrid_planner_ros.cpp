@@ -247,6 +247,7 @@ hybrid::HybridDecision HybridPlannerROS::failedDecision(const std::string& reaso
   decision.driver = hybrid::Driver::kStop;
   decision.reason = hybrid::ModeReason::kBadInput;
   decision.message = reason;
+  decision.cycle = planner_->skipCycle();
   decision.mode = planner_->parameters().mode;
   decision.filter = planner_->filter().state();
   decision.fallback_count = planner_->fallbackCount();

@@ -196,6 +196,10 @@ class HybridPlanner {
   /// Cycles with a fallback since construction.
   std::uint64_t fallbackCount() const { return fallback_count_; }
 
+  /// Numbers a cycle the caller could not run (its inputs could not be read) and returns its number, so the
+  /// cycles a caller publishes stay numbered one after another.
+  std::uint64_t skipCycle() { return ++cycle_; }
+
  private:
   void resetSwitching();
   std::string checkInputs(const Pose2D& pose, const Velocity2D& velocity) const;
