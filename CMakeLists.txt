@@ -204,6 +204,8 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest_gtest(test_hybrid_planner_ros test/ros/hybrid_planner_ros.test test/ros/test_hybrid_planner_ros.cpp)
     target_link_libraries(test_hybrid_planner_ros hybrid_local_planner ${catkin_LIBRARIES})
     add_rostest(test/ros/dwa_faults.test)
+    add_rostest(test/ros/hybrid_faults.test)
+    add_rostest(test/ros/hybrid_sac_faults.test)
     # Bags of test/bags/ (tools/record_test_bags.py) played into the hybrid planner in the harness.
     add_rostest(test/ros/bag_playback_c2_obstacle.test)
     add_rostest(test/ros/bag_playback_c3_pedestrian.test)

@@ -14,6 +14,7 @@ module gives a :class:`PlannerUnavailable` error that says how to get it.
 from __future__ import annotations
 
 import importlib
+import weakref
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -109,6 +110,25 @@ def cycle_info(decision: dict[str, Any]) -> dict[str, Any]:
     return info
 
 
+def _weak_sac_callable(planner: HybridCorePlanner) -> Any:
+    """The core's SAC callable for ``planner``, holding it only weakly.
+
+    The bound core keeps its callable as a C++ reference that Python's collector cannot see, so a
+    callable holding the planner (its bound method) would make a cycle that is never freed: one
+    planner, its core and its SAC source's frame history leaked per run (about 0.6 MiB a run in
+    the episode soak).
+    """
+    ref = weakref.ref(planner)
+
+    def ask(request: dict[str, Any]) -> tuple[float, float]:
+        owner = ref()
+        if owner is None:
+            raise RuntimeError("the planner this SAC callable belongs to no longer exists")
+        return owner._ask_sac(request)
+
+    return ask
+
+
 class HybridCorePlanner:
     """The hybrid core (mode ``hybrid`` or forced ``sac``) driven from the simulator.
 
@@ -150,7 +170,7 @@ class HybridCorePlanner:
                 hybrid,
                 {**JACKAL_DIFF_DRIVE_PARAMS, **dwa},
                 sim_period=float(adapter.get("sim_period", 0.2)),
-                sac=self._ask_sac,
+                sac=_weak_sac_callable(self),
             )
         except ValueError as exc:
             raise ValueError(f"planner '{mode}': {exc} (hybrid parameters: {sorted(hybrid_names)}; others go to the DWA)") from None

@@ -140,3 +140,16 @@ def test_refused_sac_leaves_the_clear_path_to_dwa(tmp_path: Path) -> None:
     assert source.calls > 0
     assert set(result.trace.modes) <= {"dwa", "stop_rotate"}
     assert not any(info["fallback"] for info in result.trace.infos)
+
+
+def test_a_hybrid_planner_is_freed_once_nothing_uses_it() -> None:
+    # The bound core holds its SAC callable where Python's collector cannot see it; a callable
+    # holding the planner would keep every run's planner (and its frame history) alive.
+    import gc
+    import weakref
+
+    planner = HybridCorePlanner(mode="hybrid", source=RefusingSource())
+    ref = weakref.ref(planner)
+    del planner
+    gc.collect()
+    assert ref() is None
