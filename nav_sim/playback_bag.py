@@ -69,9 +69,17 @@ class PlaybackTopics:
 
 
 def run_for_playback(job: Job) -> tuple[RunResult, PlanRecordingSimulation]:
-    """Drive a job as :meth:`nav_sim.batch.BatchRunner.run` does, keeping scans, costmaps and plans."""
+    """Drive a job as :meth:`nav_sim.batch.BatchRunner.run` does, keeping scans, costmaps and plans.
+
+    The run uses the lockstep loop's timing (``LoopTiming.ideal()``): the bags stand for the
+    simulator bridge's streams, and the bridge publishes a costmap at every control period.
+    """
+    from nav_sim.loop_timing import LoopTiming
+
     runner = BatchRunner()
-    sim = PlanRecordingSimulation(runner.episode(job))
+    episode = runner.episode(job)
+    episode.timing = LoopTiming.ideal()
+    sim = PlanRecordingSimulation(episode)
     result = sim.run(make_planner(job.planner, runner.planner_params(job)), planner_name=job_label(job))
     return result, sim
 

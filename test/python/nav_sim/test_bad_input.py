@@ -73,7 +73,8 @@ def test_nan_command_is_a_recorded_failure_and_the_batch_goes_on():
     ]
     results = BatchRunner().run_all(jobs, progress=False)
     assert [r.outcome for r in results[:3]] == ["failure"] * 3
-    assert "non-finite command" in results[0].message and "t=0.60" in results[0].message
+    # The first cycle after t = 0.5 s: 0.58 s with move_base's control phase of 0.18 s (LoopTiming's default).
+    assert "non-finite command" in results[0].message and "t=0.58" in results[0].message
     assert "internal planner error" in results[1].message
     assert "no_such_scenario.yaml" in results[2].message
     assert results[3].outcome == "success"

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from nav_sim.grid import GridMap
+from nav_sim.loop_timing import LoopTiming
 from nav_sim.planners.protocol import CallablePlanner
 from nav_sim.robot import (
     RobotParams,
@@ -83,9 +84,9 @@ def test_planner_commands_are_applied_at_the_planner_rate():
         calls.append(inp.time)
         return 0.3, 0.0
 
-    ep = Episode("open", grid, [], (2.0, 5.0, 0.0), (9.0, 5.0, 0.0), config=SimConfig(time_limit=2.0))
+    ep = Episode("open", grid, [], (2.0, 5.0, 0.0), (9.0, 5.0, 0.0), config=SimConfig(time_limit=2.0), timing=LoopTiming.ideal())
     Simulation(ep).run(CallablePlanner(planner))
-    # move_base: the goal's cycle (t = 0) plans, the controller runs from the next one on.
+    # move_base: the goal's cycle (t = 0) plans, the controller runs from the next one on (lockstep loop).
     assert calls == pytest.approx([0.2 * k for k in range(1, 10)])
 
 
