@@ -24,8 +24,6 @@ import csv
 import dataclasses
 import math
 import os
-import signal
-import socket
 import subprocess
 import sys
 import time
@@ -36,6 +34,7 @@ from typing import Any
 
 from nav_sim.bag_metrics import DEFAULT_TOPICS, BagError, BagOptions, analyse_bag
 from nav_sim.metrics import aggregate, run_metrics
+from nav_sim.ros_runs import free_port, master_up, stop_process_group
 from nav_sim.simulation import RunResult
 
 #: Planners a ROS run can drive, as in-process planner names.
@@ -80,6 +79,10 @@ class RosScenarioRun:
         return f"{Path(self.scenario).stem.replace(':', '_')}_{self.planner}_s{self.seed}"
 
 
+BAG_CLOSE_WAIT = 20.0
+"""Seconds a launch gets after SIGINT to close its bag before SIGTERM."""
+
+
 def bag_options(run: RosScenarioRun) -> BagOptions:
     """How bag_metrics reads a bag of run_scenario.launch (its plan, costmap and mode topics)."""
     topics = dict(DEFAULT_TOPICS)
@@ -91,38 +94,6 @@ def bag_options(run: RosScenarioRun) -> BagOptions:
     return BagOptions(topics=topics)
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-def _stop_group(proc: subprocess.Popen) -> None:
-    """SIGINT (roslaunch closes the bag), then SIGTERM, then SIGKILL to the launch's process group."""
-    for sig, wait in ((signal.SIGINT, 20.0), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
-        if proc.poll() is not None:
-            break
-        try:
-            os.killpg(proc.pid, sig)
-            proc.wait(wait)
-        except (ProcessLookupError, subprocess.TimeoutExpired):
-            pass
-    try:
-        os.killpg(proc.pid, signal.SIGKILL)  # the master and whatever the launch left
-    except (ProcessLookupError, PermissionError):
-        pass
-
-
-def _master_up(uri: str) -> bool:
-    import xmlrpc.client
-
-    try:
-        xmlrpc.client.ServerProxy(uri).getPid("/nav_sim_ros_batch")
-        return True
-    except OSError:
-        return False
-
-
 def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float) -> tuple[bool, str]:
     """Run run_scenario.launch once (its own master on a free port); returns (ended, detail).
 
@@ -132,7 +103,7 @@ def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float)
     log_dir.mkdir(parents=True, exist_ok=True)
     bag.parent.mkdir(parents=True, exist_ok=True)
     bag.unlink(missing_ok=True)
-    port = _free_port()
+    port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", ROS_HOME=str(log_dir))
     cmd = [
         "roslaunch", "--skip-log-check", "hybrid_local_planner", "run_scenario.launch",
@@ -148,7 +119,7 @@ def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float)
                                 stdin=subprocess.DEVNULL, env=env, start_new_session=True)
         proc = None
         try:
-            while not _master_up(env["ROS_MASTER_URI"]):
+            while not master_up(env["ROS_MASTER_URI"]):
                 if time.monotonic() > deadline or core.poll() is not None:
                     return False, f"rosmaster did not come up (see {log_dir / 'rosmaster.log'})"
                 time.sleep(0.5)
@@ -161,8 +132,8 @@ def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float)
                 ended = False
         finally:
             if proc is not None:
-                _stop_group(proc)
-            _stop_group(core)
+                stop_process_group(proc, interrupt_wait=BAG_CLOSE_WAIT)
+            stop_process_group(core, interrupt_wait=BAG_CLOSE_WAIT)
     if not ended:
         return False, f"the ROS run did not end within {wall_limit:.0f} s of wall time (logs in {log_dir})"
     if not bag.is_file():

@@ -76,7 +76,8 @@ class RosRunConfig:
             raise ValueError(f"RosRunConfig.real_time_factor must be > 0, got {self.real_time_factor!r}")
 
 
-def _free_port() -> int:
+def free_port() -> int:
+    """A TCP port on the loopback interface that was free a moment ago (for a run's own master)."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
@@ -88,11 +89,12 @@ def _start(cmd: list[str], log: Path, env: dict[str, str]) -> subprocess.Popen:
                             start_new_session=True)
 
 
-def _stop(proc: subprocess.Popen | None) -> None:
-    """SIGINT, then SIGTERM, then SIGKILL to the process group this module started."""
+def stop_process_group(proc: subprocess.Popen | None, interrupt_wait: float = 10.0) -> None:
+    """SIGINT (waiting up to ``interrupt_wait`` s), then SIGTERM, then SIGKILL to a process group started
+    with ``start_new_session``; then SIGKILL to what the group left behind."""
     if proc is None:
         return
-    for sig, wait in ((signal.SIGINT, 10.0), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+    for sig, wait in ((signal.SIGINT, interrupt_wait), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
         if proc.poll() is not None:
             break
         try:
@@ -106,7 +108,8 @@ def _stop(proc: subprocess.Popen | None) -> None:
         pass
 
 
-def _master_up(uri: str) -> bool:
+def master_up(uri: str) -> bool:
+    """Whether a ROS master answers at ``uri``."""
     import rosgraph
 
     try:
@@ -145,7 +148,7 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
 
     sc = load_scenario(scenario)
     limit = float(time_limit if time_limit is not None else sc.sim.time_limit)
-    port = _free_port()
+    port = free_port()
     uri = f"http://127.0.0.1:{port}"
     logs = Path(config.log_dir or tempfile.mkdtemp(prefix="nav_sim_ros_"))
     logs = logs / f"{config.path}_{Path(scenario).stem}_s{seed}"
@@ -156,7 +159,7 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
     try:
         procs.append(_start(["roscore", "-p", str(port)], logs / "roscore.log", env))
         deadline = time.monotonic() + config.startup_timeout
-        while not _master_up(uri):
+        while not master_up(uri):
             if time.monotonic() > deadline or procs[0].poll() is not None:
                 raise RosRunError(f"roscore did not come up (see {logs / 'roscore.log'})")
             time.sleep(0.2)
@@ -182,7 +185,7 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
         return _drive(config, uri, procs, logs, limit)
     finally:
         for proc in reversed(procs):
-            _stop(proc)
+            stop_process_group(proc)
 
 
 def _harness_executable(env: dict[str, str]) -> str:
@@ -217,7 +220,7 @@ def _drive(config: RosRunConfig, uri: str, procs: list[subprocess.Popen], logs: 
     except subprocess.TimeoutExpired:
         raise RosRunError(f"the run did not end within {wall_limit:.0f} s of wall time (logs in {logs})") from None
     finally:
-        _stop(driver)
+        stop_process_group(driver)
     (logs / "driver.log").write_text(out)
     lines = [ln for ln in out.splitlines() if ln.startswith("RESULT ")]
     if not lines:
