@@ -58,11 +58,15 @@ def in_process_run(scenario: str, seed: int, planner: str, executive: str,
     if time_limit is not None:
         episode.config = dataclasses.replace(episode.config, time_limit=time_limit)
     m = run_metrics(Simulation(episode).run(make_planner(planner, planner_params or {})))
-    return {"outcome": m["outcome"], "time": m["time"], "distance": m["distance"], "recoveries": m["recoveries"]}
+    row = {"outcome": m["outcome"], "time": m["time"], "distance": m["distance"], "recoveries": m["recoveries"]}
+    if planner in ("sac", "hybrid"):
+        row["sac_share"] = float(m.get("modes", {}).get("sac", 0.0))
+    return row
 
 
 def summarize(rows: Sequence[dict[str, Any]]) -> dict[str, float]:
-    """Runs, success rate (%) and mean time and distance of the runs that produced an outcome."""
+    """Runs, success rate (%) and mean time and distance of the runs that produced an outcome (and
+    the mean share of cycles SAC drove, where the rows have it: NaN otherwise)."""
     ran = [r for r in rows if r.get("outcome") not in ("error", "failure")]
     out = {"runs": float(len(rows)), "errors": float(len(rows) - len(ran))}
     out["success_pct"] = 100.0 * sum(r["outcome"] == "success" for r in ran) / len(ran) if ran else math.nan
@@ -70,6 +74,8 @@ def summarize(rows: Sequence[dict[str, Any]]) -> dict[str, float]:
         out[key] = float(np.mean([r[key] for r in ran])) if ran else math.nan
     for outcome in ("collision", "timeout", "aborted"):
         out[f"{outcome}_pct"] = 100.0 * sum(r["outcome"] == outcome for r in ran) / len(ran) if ran else math.nan
+    shares = [r["sac_share"] for r in ran if "sac_share" in r]
+    out["sac_pct"] = 100.0 * float(np.mean(shares)) if shares else math.nan
     return out
 
 
@@ -142,10 +148,12 @@ def recorded_ros_runs(path: Path) -> Callable[[str, int], dict[str, Any]]:
 
 
 def agreement_markdown(results: dict[str, dict[str, Any]], ros_label: str, planner: str) -> str:
-    """The agreement table: per scenario, both sides' success, collisions, timeouts, mean time and distance."""
+    """The agreement table: per scenario, both sides' success, collisions, timeouts, mean time and distance
+    (and the mean share of cycles SAC drove, for sac and hybrid)."""
+    with_sac = any(not math.isnan(r[side]["sac_pct"]) for r in results.values() for side in ("in_process", "ros"))
     head = (f"| {planner} | runs | success in-process / {ros_label} | collision | timeout | aborted | "
-            f"time (s) in-process / {ros_label} | distance (m) | agree |")
-    lines = [head, "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+            f"time (s) in-process / {ros_label} | distance (m) |{' SAC drove |' if with_sac else ''} agree |")
+    lines = [head, "|---|---:|---:|---:|---:|---:|---:|---:|" + ("---:|" if with_sac else "") + "---|"]
 
     def pct(x: float) -> str:
         return "n/a" if math.isnan(x) else f"{x:.0f} %"
@@ -158,6 +166,7 @@ def agreement_markdown(results: dict[str, dict[str, Any]], ros_label: str, plann
             f"| {pct(a['collision_pct'])} / {pct(b['collision_pct'])} | {pct(a['timeout_pct'])} / {pct(b['timeout_pct'])} "
             f"| {pct(a['aborted_pct'])} / {pct(b['aborted_pct'])} "
             f"| {a['time']:.2f} / {b['time']:.2f} ({100 * r['time_rel']:+.1f} %) "
-            f"| {a['distance']:.2f} / {b['distance']:.2f} ({100 * r['distance_rel']:+.1f} %) | {verdict} |"
+            f"| {a['distance']:.2f} / {b['distance']:.2f} ({100 * r['distance_rel']:+.1f} %) "
+            + (f"| {pct(a['sac_pct'])} / {pct(b['sac_pct'])} " if with_sac else "") + f"| {verdict} |"
         )
     return "\n".join(lines)

@@ -302,7 +302,7 @@ def cmd_agree(args: argparse.Namespace) -> int:
     plugin = args.plugin or PLUGINS.get(args.planner)
     if plugin is None:
         raise SystemExit(f"error: no move_base plugin known for planner '{args.planner}': give --plugin")
-    config = RosRunConfig(path=args.ros, plugin=plugin, real_time_factor=args.rtf,
+    config = RosRunConfig(path=args.ros, plugin=plugin, planner=args.planner, real_time_factor=args.rtf,
                           log_dir=Path(args.out) / "logs")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -8,6 +8,10 @@ scenario clock held until the goal), and either
 * ``move_base``: ``launch/nav_sim_move_base.launch`` (the real move_base, navfn and costmap_2d
   must be installed), whose goal starts the clock;
 
+and, for ``sac`` and ``hybrid`` (``HybridPlannerROS`` in that mode), the SACPlanner service
+(``scripts/sac_service_node``, the model of the in-process side, one inference thread), with the
+hybrid's parameters as in-process (the core's defaults with the simulator's ``sac_timeout``);
+
 then waits for the bridge's latched ``~result`` (outcome, time, distance), or move_base's
 abort, and stops every process it started (by their process groups). Needs a sourced ROS
 environment in which the package is found (``rospack find hybrid_local_planner``).
@@ -39,7 +43,14 @@ REPO = Path(__file__).resolve().parents[1]
 ROS_PATHS = ("harness", "move_base")
 
 #: nav_sim planner name -> the move_base plugin that runs the same planner.
-PLUGINS = {"dwa": "hybrid_local_planner/DWAPlannerROS"}
+PLUGINS = {"dwa": "hybrid_local_planner/DWAPlannerROS", "sac": "hybrid_local_planner/HybridPlannerROS",
+           "hybrid": "hybrid_local_planner/HybridPlannerROS"}
+
+#: Plugins that ask the SACPlanner service; their hybrid parameters go under ``~<name>/hybrid/``.
+LEARNED_PLUGINS = ("hybrid_local_planner/HybridPlannerROS", "hybrid_local_planner/SACPlannerROS")
+
+#: Where the plugins ask SAC (HybridPlanner.cfg's default ``sac_service``).
+SAC_SERVICE = "/sac_planner_service/sac_command"
 
 
 class RosRunError(RuntimeError):
@@ -53,6 +64,8 @@ class RosRunConfig:
     Attributes:
         path: "harness" or "move_base".
         plugin: base_local_planner plugin (pluginlib name).
+        planner: the nav_sim planner the plugin stands for; with a learned plugin (``LEARNED_PLUGINS``)
+            "sac" or "hybrid" is the hybrid's mode.
         real_time_factor: the bridge's real_time_factor (simulated seconds per wall second).
         controller_frequency: control rate (Hz), the paper's 5.
         log_dir: where each run's process logs go (a temporary folder when None).
@@ -62,6 +75,7 @@ class RosRunConfig:
 
     path: str = "harness"
     plugin: str = PLUGINS["dwa"]
+    planner: str = "dwa"
     real_time_factor: float = 2.0
     controller_frequency: float = 5.0
     log_dir: Path | None = None
@@ -74,6 +88,14 @@ class RosRunConfig:
             raise ValueError(f"RosRunConfig.path must be one of {ROS_PATHS}, got {self.path!r}")
         if not (math.isfinite(self.real_time_factor) and self.real_time_factor > 0):
             raise ValueError(f"RosRunConfig.real_time_factor must be > 0, got {self.real_time_factor!r}")
+        if self.learned and self.planner not in ("sac", "hybrid"):
+            raise ValueError(f"RosRunConfig.planner must be 'sac' or 'hybrid' with the plugin {self.plugin}, "
+                             f"got {self.planner!r}")
+
+    @property
+    def learned(self) -> bool:
+        """Whether the plugin asks the SACPlanner service (and takes hybrid parameters)."""
+        return self.plugin in LEARNED_PLUGINS
 
 
 def free_port() -> int:
@@ -119,7 +141,30 @@ def master_up(uri: str) -> bool:
         return False
 
 
-def _harness_params(plugin: str, frequency: float, planner_params: dict[str, Any]) -> dict[str, Any]:
+def plugin_parameters(config: RosRunConfig, planner_params: dict[str, Any]) -> tuple[dict[str, Any], str]:
+    """(the plugin's parameters, as loaded under ``~<plugin name>/``; the SAC model path or "").
+
+    DWA parameters over :data:`JACKAL_DIFF_DRIVE_PARAMS`, as in-process; for a learned plugin the
+    hybrid's parameters (the core's defaults, the simulator's ``sac_timeout``, the given ones, the
+    mode) under ``hybrid/``, and ``model`` taken out for the service. ``sim_period`` is DWA's.
+    """
+    if not config.learned:
+        return {**JACKAL_DIFF_DRIVE_PARAMS, **planner_params}, ""
+    from nav_sim.planners.hybrid_adapter import SIMULATOR_HYBRID_DEFAULTS, load_hybrid_core, split_parameters
+
+    core = load_hybrid_core()
+    defaults = dict(core.default_parameters())
+    hybrid, dwa, adapter = split_parameters(dict(planner_params), set(defaults))
+    if "mode" in hybrid:
+        raise ValueError("the hybrid's mode is given by the planner name ('sac' or 'hybrid'), not by a parameter")
+    if "sim_period" in adapter:
+        dwa["sim_period"] = adapter["sim_period"]
+    hybrid = {**defaults, **SIMULATOR_HYBRID_DEFAULTS, **hybrid, "mode": config.planner, "sac_service": SAC_SERVICE}
+    model = str(Path(adapter["model"]).resolve()) if adapter.get("model") else ""
+    return {**JACKAL_DIFF_DRIVE_PARAMS, **dwa, "hybrid": hybrid}, model
+
+
+def _harness_params(plugin: str, frequency: float, plugin_params: dict[str, Any]) -> dict[str, Any]:
     name = plugin.split("/")[-1]
     return {
         "base_local_planner": plugin,
@@ -133,7 +178,7 @@ def _harness_params(plugin: str, frequency: float, planner_params: dict[str, Any
             "costmap_topic": "/nav_sim_bridge/local_costmap",
             "rolling_window": True,
         },
-        name: {**JACKAL_DIFF_DRIVE_PARAMS, **planner_params},
+        name: plugin_params,
     }
 
 
@@ -147,6 +192,7 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
     from nav_sim.scenario import load_scenario
 
     sc = load_scenario(scenario)
+    params, model = plugin_parameters(config, planner_params or {})
     limit = float(time_limit if time_limit is not None else sc.sim.time_limit)
     port = free_port()
     uri = f"http://127.0.0.1:{port}"
@@ -171,16 +217,18 @@ def run_ros(scenario: str, seed: int, config: RosRunConfig, planner_params: dict
                   f"_scenario:={scenario}", f"_seed:={seed}", f"_real_time_factor:={config.real_time_factor}",
                   f"_time_limit:={limit}", f"_publish_costmap:={'true' if config.path == 'harness' else 'false'}"]
         procs.append(_start(bridge, logs / "bridge.log", env))
+        if config.learned:
+            procs.append(_start([sys.executable, str(REPO / "scripts" / "sac_service_node"), "__name:=sac_planner_service",
+                                 f"_model_path:={model}", "_torch_threads:=1"], logs / "sac_service.log", env))
         if config.path == "harness":
-            for key, value in _flatten("/harness", _harness_params(config.plugin, config.controller_frequency,
-                                                                    planner_params or {})):
+            for key, value in _flatten("/harness", _harness_params(config.plugin, config.controller_frequency, params)):
                 master.setParam(key, value)
             procs.append(_start([_harness_executable(env), "__name:=harness"], logs / "harness.log", env))
         else:
-            params_file = logs / "dwa_params.yaml"
-            params_file.write_text(yaml.safe_dump({**JACKAL_DIFF_DRIVE_PARAMS, **(planner_params or {})}))
+            params_file = logs / "planner_params.yaml"
+            params_file.write_text(yaml.safe_dump(params))
             procs.append(_start(["roslaunch", "--skip-log-check", str(REPO / "launch" / "nav_sim_move_base.launch"),
-                                 f"base_local_planner:={config.plugin}", f"dwa_params:={params_file}",
+                                 f"base_local_planner:={config.plugin}", f"planner_params:={params_file}",
                                  f"controller_frequency:={config.controller_frequency}"], logs / "move_base.log", env))
         return _drive(config, uri, procs, logs, limit)
     finally:
@@ -210,6 +258,9 @@ def _drive(config: RosRunConfig, uri: str, procs: list[subprocess.Popen], logs: 
     """Start the clock (goal or ~start), wait for the result; runs in a child process of its own for rospy."""
     cmd = [sys.executable, "-m", "nav_sim.ros_runs", "--drive", config.path, "--limit", str(limit),
            "--rtf", str(config.real_time_factor)]
+    if config.learned:
+        node = "/harness" if config.path == "harness" else "/move_base"
+        cmd += ["--mode-topic", f"{node}/{config.plugin.split('/')[-1]}/mode", "--sac-service", SAC_SERVICE]
     env = dict(os.environ, ROS_MASTER_URI=uri, ROS_IP="127.0.0.1")
     env["PYTHONPATH"] = os.pathsep.join([str(REPO), env.get("PYTHONPATH", "")])
     wall_limit = limit / config.real_time_factor * 3 + 120
@@ -243,10 +294,12 @@ def _driver_main(argv: list[str]) -> int:
     p.add_argument("--drive", choices=ROS_PATHS, required=True)
     p.add_argument("--limit", type=float, required=True)
     p.add_argument("--rtf", type=float, required=True)
+    p.add_argument("--mode-topic", default="", help="the hybrid plugin's ~mode topic (sac and hybrid)")
+    p.add_argument("--sac-service", default="", help="the SACPlanner service to wait for before the start")
     a = p.parse_args(argv)
     rospy.init_node("nav_sim_ros_run", anonymous=True, disable_signals=True)
     lock = threading.Lock()
-    got: dict[str, Any] = {"result": None, "offset": None, "odom": []}
+    got: dict[str, Any] = {"result": None, "offset": None, "odom": [], "modes": []}
 
     def on_result(m: String) -> None:
         with lock:
@@ -263,6 +316,20 @@ def _driver_main(argv: list[str]) -> int:
     rospy.Subscriber("/nav_sim_bridge/result", String, on_result, queue_size=1)
     rospy.Subscriber("/nav_sim_bridge/start_offset", Float64, on_offset, queue_size=1)
     rospy.Subscriber("/odom", Odometry, on_odom, queue_size=1000)
+    if a.mode_topic:
+        from hybrid_local_planner.msg import HybridMode
+
+        def on_mode(m: Any) -> None:
+            with lock:
+                got["modes"].append((m.header.stamp.to_sec(), m.mode, m.sac_status, m.fallback, m.sac_latency))
+
+        rospy.Subscriber(a.mode_topic, HybridMode, on_mode, queue_size=100)
+    if a.sac_service:
+        try:
+            rospy.wait_for_service(a.sac_service, timeout=120.0)
+        except rospy.ROSException:
+            print("RESULT " + json.dumps({"outcome": "error", "detail": f"no SAC service {a.sac_service}"}), flush=True)
+            return 1
     wall0 = time.monotonic()
     client = None
     if a.drive == "harness":
@@ -299,18 +366,37 @@ def _driver_main(argv: list[str]) -> int:
         with lock:
             result, offset = got["result"], got["offset"]
         if result is not None:
+            with lock:
+                result.update(mode_summary(got["modes"], offset))
             print("RESULT " + json.dumps(result), flush=True)
             return 0
         if client is not None and offset is not None and client.get_state() == GoalStatus.ABORTED:
             time.sleep(0.3)
             with lock:
                 pts = [(t - offset, x, y) for t, x, y in got["odom"] if t >= offset]
+                modes = mode_summary(got["modes"], offset)
             length = sum(math.hypot(b[1] - q[1], b[2] - q[2]) for q, b in itertools.pairwise(pts))
             now = rospy.get_time() - offset
-            print("RESULT " + json.dumps({"outcome": "aborted", "time": round(now, 4), "distance": round(length, 4)}), flush=True)
+            print("RESULT " + json.dumps({"outcome": "aborted", "time": round(now, 4), "distance": round(length, 4), **modes}),
+                  flush=True)
             return 0
     print("RESULT " + json.dumps({"outcome": "error", "detail": "no outcome in time"}), flush=True)
     return 1
+
+
+def mode_summary(modes: list[tuple[float, str, str, bool, float]], offset: float | None) -> dict[str, Any]:
+    """What the hybrid plugin's ``~mode`` messages (stamp, mode, sac_status, fallback, sac_latency) of the
+    run (from the scenario clock's start at ``offset``) say: cycles, the share SAC drove, fallbacks,
+    SAC answers by status and the longest SAC latency (wall s). Empty without messages."""
+    cycles = [m for m in modes if offset is None or m[0] >= offset]
+    if not cycles:
+        return {}
+    statuses: dict[str, int] = {}
+    for m in cycles:
+        statuses[m[2]] = statuses.get(m[2], 0) + 1
+    return {"cycles": len(cycles), "sac_share": round(sum(m[1] == "sac" for m in cycles) / len(cycles), 4),
+            "fallbacks": sum(bool(m[3]) for m in cycles), "sac_status": statuses,
+            "sac_latency_max": round(max(m[4] for m in cycles), 4)}
 
 
 def _wait_server(client: Any, seconds: float) -> bool:

@@ -105,3 +105,58 @@ def test_harness_side_agrees_with_in_process_on_c4(tmp_path):
     assert r["runs_ros"][0]["outcome"] != "error", r["runs_ros"][0]
     assert r["agree"], r["reasons"]
     assert r["in_process"]["success_pct"] == 100.0
+
+
+def test_learned_plugins_get_the_hybrid_parameters_of_the_in_process_side_and_dwa_stays_flat():
+    """sac/hybrid through ROS: the core's defaults, the simulator's sac_timeout, the mode; model for the service."""
+    from nav_sim.planners.dwa_adapter import JACKAL_DIFF_DRIVE_PARAMS
+    from nav_sim.planners.hybrid_adapter import SIMULATOR_HYBRID_DEFAULTS, load_hybrid_core
+    from nav_sim.ros_runs import PLUGINS, SAC_SERVICE, RosRunConfig, plugin_parameters
+
+    dwa, model = plugin_parameters(RosRunConfig(), {"max_vel_x": 0.4})
+    assert dwa == {**JACKAL_DIFF_DRIVE_PARAMS, "max_vel_x": 0.4} and model == ""
+    config = RosRunConfig(plugin=PLUGINS["sac"], planner="sac")
+    params, model = plugin_parameters(config, {"max_vel_x": 0.4, "num_waypoints": 5, "model": "m.pt"})
+    assert params["max_vel_x"] == 0.4 and "num_waypoints" not in params and "model" not in params
+    hybrid = params["hybrid"]
+    assert hybrid["mode"] == "sac" and hybrid["num_waypoints"] == 5 and hybrid["sac_service"] == SAC_SERVICE
+    assert hybrid["sac_timeout"] == SIMULATOR_HYBRID_DEFAULTS["sac_timeout"]
+    assert set(load_hybrid_core().default_parameters()) <= set(hybrid)
+    assert model.endswith("m.pt") and model.startswith("/")
+    with pytest.raises(ValueError, match="mode is given by the planner name"):
+        plugin_parameters(RosRunConfig(plugin=PLUGINS["hybrid"], planner="hybrid"), {"mode": "dwa"})
+    with pytest.raises(ValueError, match="planner must be 'sac' or 'hybrid'"):
+        RosRunConfig(plugin=PLUGINS["hybrid"], planner="dwa")
+
+
+def test_mode_summary_counts_the_cycles_of_the_run_only():
+    from nav_sim.ros_runs import mode_summary
+
+    modes = [(0.5, "dwa", "not_asked", False, 0.0), (1.0, "sac", "ok", False, 0.004), (1.2, "sac", "ok", False, 0.006),
+             (1.4, "dwa", "late", True, 0.03), (1.6, "dwa", "not_asked", False, 0.0)]
+    s = mode_summary(modes, offset=1.0)
+    assert s["cycles"] == 4 and s["sac_share"] == 0.5 and s["fallbacks"] == 1
+    assert s["sac_status"] == {"ok": 2, "late": 1, "not_asked": 1} and s["sac_latency_max"] == 0.03
+    assert mode_summary([], 0.0) == {}
+
+
+def test_the_table_shows_how_often_sac_drove_for_learned_planners():
+    rows_a = [{"outcome": "success", "time": 20.0, "distance": 8.0, "sac_share": 0.25}]
+    rows_b = [{"outcome": "success", "time": 20.0, "distance": 8.0, "sac_share": 0.75}]
+    table = agreement_markdown({"C2": compare(rows_a, rows_b)}, "harness", "hybrid")
+    assert "SAC drove" in table and "| 25 % / 75 % |" in table
+    assert "SAC drove" not in agreement_markdown({"C2": compare(rows(["success"]), rows(["success"]))}, "harness", "dwa")
+
+
+def test_sac_through_the_harness_runs_with_the_service_and_agrees_on_c4(tmp_path):
+    """Bridge + SACPlanner service + local_planner_harness + HybridPlannerROS (mode sac) against in-process."""
+    from nav_sim.ros_runs import PLUGINS, RosRunConfig, run_ros
+
+    config = RosRunConfig(path="harness", plugin=PLUGINS["sac"], planner="sac", real_time_factor=2.0, log_dir=tmp_path)
+    results = check(["C4"], [0], "sac", lambda s, k: run_ros(s, k, config), executive="controller")
+    r = results["C4"]
+    ros = r["runs_ros"][0]
+    assert ros["outcome"] != "error", ros
+    assert ros["sac_status"].get("ok", 0) >= 0.9 * ros["cycles"], ros  # the service answered (nothing late or missing)
+    assert ros["fallbacks"] == 0 and ros["sac_share"] > 0.5, ros
+    assert r["agree"], r["reasons"]
