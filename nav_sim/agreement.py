@@ -47,13 +47,13 @@ def in_process_run(scenario: str, seed: int, planner: str, executive: str,
     """One in-process run with the given executive ("move_base" or "controller"): outcome, time, distance.
 
     ``timing`` defaults to the measured timing of the ROS path the executive stands for
-    (move_base's, or local_planner_harness's for the controller executive).
+    (move_base's, or local_planner_harness's with this planner's plugin for the controller executive).
     """
     episode = load_scenario(scenario).episode(seed)
     episode.move_base = dataclasses.replace(episode.move_base, executive=executive)
     if timing is None:
         timing = LoopTiming.of_ros_path("move_base" if executive == "move_base" else "harness",
-                                        episode.config.planner_rate)
+                                        episode.config.planner_rate, planner)
     episode.timing = timing
     if time_limit is not None:
         episode.config = dataclasses.replace(episode.config, time_limit=time_limit)

@@ -23,6 +23,11 @@ RANDOM = "random"
 #: ROS paths with a measured timing (see docs/simulator.md, "Loop timing").
 ROS_PATHS = ("move_base", "harness")
 
+#: Start delay (s) of the harness by planner. With ``HybridPlannerROS`` (``sac``, ``hybrid``) the
+#: robot moves 0.10-0.30 s after the start (40 runs), a cycle at an arbitrary phase; with
+#: ``DWAPlannerROS`` 0.36-0.82 s (its first commands about 0.6 s late), the default.
+HARNESS_START_DELAY = {"sac": 0.0, "hybrid": 0.0}
+
 
 @dataclass(frozen=True)
 class LoopTiming:
@@ -80,18 +85,21 @@ class LoopTiming:
                    start_delay=0.0)
 
     @classmethod
-    def of_ros_path(cls, path: str, planner_rate: float = 5.0) -> LoopTiming:
+    def of_ros_path(cls, path: str, planner_rate: float = 5.0, planner: str = "dwa") -> LoopTiming:
         """The measured timing of a ROS path: ``"move_base"`` (the defaults) or ``"harness"``.
 
         The harness's control timer starts with its node, so its phase against the scenario clock
         is arbitrary; the bridge publishes the costmap it computed from the scan of the same step
-        at every 0.2 s mark (at the control rate); its commands start 0.6 s after the start.
+        at every 0.2 s mark (at the control rate). Its first commands come with the plugin's first
+        cycle after the start, except with ``DWAPlannerROS`` (every planner but ``sac`` and
+        ``hybrid``, which run as ``HybridPlannerROS``): 0.6 s after the start (see
+        :data:`HARNESS_START_DELAY`).
         """
         if path == "move_base":
             return cls()
         if path == "harness":
             return cls(control_phase=RANDOM, costmap_phase=0.0, costmap_update_frequency=planner_rate,
-                       scan_delay=0.0, command_delay=0.0, start_delay=0.6)
+                       scan_delay=0.0, command_delay=0.0, start_delay=HARNESS_START_DELAY.get(planner, 0.6))
         raise ValueError(f"no measured timing for ROS path {path!r}; known: {ROS_PATHS}")
 
 

@@ -257,7 +257,7 @@ def _flatten(prefix: str, value: Any) -> list[tuple[str, Any]]:
 def _drive(config: RosRunConfig, uri: str, procs: list[subprocess.Popen], logs: Path, limit: float) -> dict[str, Any]:
     """Start the clock (goal or ~start), wait for the result; runs in a child process of its own for rospy."""
     cmd = [sys.executable, "-m", "nav_sim.ros_runs", "--drive", config.path, "--limit", str(limit),
-           "--rtf", str(config.real_time_factor)]
+           "--rtf", str(config.real_time_factor), "--trajectory", str(logs / "odom.csv")]
     if config.learned:
         node = "/harness" if config.path == "harness" else "/move_base"
         cmd += ["--mode-topic", f"{node}/{config.plugin.split('/')[-1]}/mode", "--sac-service", SAC_SERVICE]
@@ -296,6 +296,7 @@ def _driver_main(argv: list[str]) -> int:
     p.add_argument("--rtf", type=float, required=True)
     p.add_argument("--mode-topic", default="", help="the hybrid plugin's ~mode topic (sac and hybrid)")
     p.add_argument("--sac-service", default="", help="the SACPlanner service to wait for before the start")
+    p.add_argument("--trajectory", default="", help="CSV to write the run's /odom poses to (t on the scenario clock, x, y)")
     a = p.parse_args(argv)
     rospy.init_node("nav_sim_ros_run", anonymous=True, disable_signals=True)
     lock = threading.Lock()
@@ -334,13 +335,19 @@ def _driver_main(argv: list[str]) -> int:
     client = None
     if a.drive == "harness":
         start_pub = rospy.Publisher("/nav_sim_bridge/start", Empty, queue_size=1, latch=True)
-        deadline = time.monotonic() + 60
-        while not _node_subscribed("/nav_sim_bridge/local_costmap", "/harness"):
+        states: list[str] = []
+        rospy.Subscriber("/harness/state", String, lambda m: states.append(m.data), queue_size=10)
+        deadline = time.monotonic() + 120
+        # The harness is ready once its loop runs with the plugin loaded and the plan subscribed
+        # (its first ~state); started earlier, the first commands would come late by however long
+        # the harness still takes to load (about 0.6 s with DWA), which no ROS loop in use has.
+        while not (states and _node_subscribed("/nav_sim_bridge/local_costmap", "/harness")
+                   and _node_subscribed("/nav_sim_bridge/plan", "/harness")):
             if time.monotonic() > deadline:
-                print("RESULT " + json.dumps({"outcome": "error", "detail": "the harness did not subscribe"}), flush=True)
+                print("RESULT " + json.dumps({"outcome": "error", "detail": "the harness did not come up"}), flush=True)
                 return 1
             time.sleep(0.1)
-        time.sleep(0.5)  # the harness takes its plan from the latched topic once the clock starts
+        time.sleep(0.5)  # the latched plan reaches the harness
         start_pub.publish(Empty())
     else:
         import actionlib
@@ -368,6 +375,7 @@ def _driver_main(argv: list[str]) -> int:
         if result is not None:
             with lock:
                 result.update(mode_summary(got["modes"], offset))
+                _write_trajectory(a.trajectory, got["odom"], offset)
             print("RESULT " + json.dumps(result), flush=True)
             return 0
         if client is not None and offset is not None and client.get_state() == GoalStatus.ABORTED:
@@ -375,6 +383,7 @@ def _driver_main(argv: list[str]) -> int:
             with lock:
                 pts = [(t - offset, x, y) for t, x, y in got["odom"] if t >= offset]
                 modes = mode_summary(got["modes"], offset)
+                _write_trajectory(a.trajectory, got["odom"], offset)
             length = sum(math.hypot(b[1] - q[1], b[2] - q[2]) for q, b in itertools.pairwise(pts))
             now = rospy.get_time() - offset
             print("RESULT " + json.dumps({"outcome": "aborted", "time": round(now, 4), "distance": round(length, 4), **modes}),
@@ -382,6 +391,15 @@ def _driver_main(argv: list[str]) -> int:
             return 0
     print("RESULT " + json.dumps({"outcome": "error", "detail": "no outcome in time"}), flush=True)
     return 1
+
+
+def _write_trajectory(path: str, odom: list[tuple[float, float, float]], offset: float | None) -> None:
+    """The run's odometry (from the scenario clock's start) as ``t,x,y`` lines, for cycle-level comparisons."""
+    if not path:
+        return
+    start = offset or 0.0
+    lines = ["t,x,y"] + [f"{t - start:.3f},{x:.5f},{y:.5f}" for t, x, y in odom if t >= start]
+    Path(path).write_text("\n".join(lines) + "\n")
 
 
 def mode_summary(modes: list[tuple[float, str, str, bool, float]], offset: float | None) -> dict[str, Any]:

@@ -42,6 +42,10 @@ def test_presets_of_the_ros_paths():
     assert LoopTiming.of_ros_path("move_base") == LoopTiming()
     h = LoopTiming.of_ros_path("harness")
     assert h.control_phase == RANDOM and h.costmap_phase == 0.0 and h.scan_delay == 0.0 and h.start_delay == 0.6
+    # HybridPlannerROS (sac, hybrid) commands from its first cycle; DWAPlannerROS about 0.6 s late
+    assert LoopTiming.of_ros_path("harness", planner="hybrid").start_delay == 0.0
+    assert LoopTiming.of_ros_path("harness", planner="sac") == LoopTiming.of_ros_path("harness", planner="hybrid")
+    assert LoopTiming.of_ros_path("harness", planner="dwa") == h
 
 
 class Recorder:
