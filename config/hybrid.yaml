@@ -8,7 +8,9 @@ clearance_cost_threshold: 253   # inscribed
 unknown_is_blocked: false
 filter_window: 3                # n
 filter_threshold: 1.0           # tau: all of the last n verdicts blocked
-sac_goal_rule: first_free_after_blocked  # first_free | first_free_after_blocked
+sac_goal_rule: first_free_after_blocked  # first_free | first_free_after_blocked | visible
+sac_goal_approach_distance: 1.0  # m; rule visible only
+sac_goal_max_distance: 1.0       # m; rule visible only (0: no limit)
 sac_timeout: 0.025              # s from the start of the cycle
 sac_service: /sac_planner_service/sac_command
 sac_reconnect_period: 0.5       # s between look-ups of a missing service

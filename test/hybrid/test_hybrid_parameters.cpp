@@ -34,7 +34,7 @@ TEST(HybridParameters, TableCoversEveryFieldByName) {
     setParameter(p, d.name, value);
     EXPECT_DOUBLE_EQ(getParameter(p, d.name), value) << d.name;
   }
-  EXPECT_EQ(parameterDescriptors().size(), 16u);
+  EXPECT_EQ(parameterDescriptors().size(), 18u);
   EXPECT_EQ(findParameter("no_such_parameter"), nullptr);
   EXPECT_THROW(getParameter(p, "no_such_parameter"), std::invalid_argument);
   EXPECT_THROW(setParameter(p, "no_such_parameter", 1.0), std::invalid_argument);
@@ -50,6 +50,9 @@ TEST(HybridParameters, ChoicesByName) {
   setParameter(p, "sac_goal_rule", choiceIndex(*findParameter("sac_goal_rule"), "first_free_after_blocked"));
   EXPECT_EQ(p.sac_goal_rule, SacGoalRule::kFirstFreeAfterBlocked);
   EXPECT_EQ(choiceName(p, "sac_goal_rule"), "first_free_after_blocked");
+  setParameter(p, "sac_goal_rule", choiceIndex(*findParameter("sac_goal_rule"), "visible"));
+  EXPECT_EQ(p.sac_goal_rule, SacGoalRule::kVisible);
+  EXPECT_EQ(choiceName(p, "sac_goal_rule"), "visible");
   EXPECT_EQ(choiceName(p, "guard_replacement"), "dwa");
   EXPECT_THROW(choiceName(p, "num_waypoints"), std::invalid_argument);
 }

@@ -43,6 +43,8 @@ hybrid::HybridParameters toHybridParameters(const HybridPlannerConfig& config, s
   params.filter_window = config.filter_window;
   params.filter_threshold = config.filter_threshold;
   setChoice(params, "sac_goal_rule", config.sac_goal_rule, warnings);
+  params.sac_goal_approach_distance = config.sac_goal_approach_distance;
+  params.sac_goal_max_distance = config.sac_goal_max_distance;
   params.sac_timeout = config.sac_timeout;
   params.sac_min_vel_x = config.sac_min_vel_x;
   params.guard_rollout = config.guard_rollout;

@@ -89,7 +89,10 @@ def test_parameter_table_and_defaults() -> None:
     assert defaults["filter_threshold"] == 1.0
     assert defaults["mode"] == "hybrid"
     assert defaults["sac_goal_rule"] == "first_free_after_blocked"
+    assert defaults["sac_goal_approach_distance"] == 1.0
+    assert defaults["sac_goal_max_distance"] == 1.0
     rows = {row["name"]: row for row in hybrid.parameter_table()}
+    assert rows["sac_goal_rule"]["choices"] == ["first_free", "first_free_after_blocked", "visible"]
     assert set(rows) == set(defaults)
     assert rows["mode"]["choices"] == ["hybrid", "dwa", "sac"]
     assert rows["mode"]["min"] is None
@@ -160,6 +163,25 @@ def test_second_goal_rule_aims_beyond_the_obstacle() -> None:
     assert first["sac_goal"]["index"] == 0
     assert after["sac_goal"]["index"] == 3
     assert after["sac_goal"]["x"] == pytest.approx(1.45)
+
+
+def test_visible_goal_rule_through_the_bindings() -> None:
+    # A clear row: the farthest waypoint is in sight, and SAC is asked to go there.
+    sac = RecordingSac()
+    clear = make_planner(sac, row_grid(), mode="sac", sac_goal_rule="visible", sac_goal_max_distance=0.0)
+    assert clear.compute(ROBOT, STILL, 0.1)["sac_goal"]["index"] == 3
+    assert sac.requests[-1]["goal"] == pytest.approx((1.45, 1.05))
+    # At most 0.7 m away: the second waypoint (0.6 m), not the third (0.9 m).
+    capped = make_planner(RecordingSac(), row_grid(), sac_goal_rule="visible", sac_goal_max_distance=0.7)
+    assert capped.compute(ROBOT, STILL, 0.1)["sac_goal"]["index"] == 1
+    # Cells 7-11 block (the first blocked cell 0.5 m along); the waypoints behind it lie in its shadow.
+    grid = row_grid()
+    grid[10, 7:12] = 254
+    near = make_planner(RecordingSac(), grid, sac_goal_rule="visible", sac_goal_approach_distance=1.0)
+    far = make_planner(RecordingSac(), grid, sac_goal_rule="visible", sac_goal_approach_distance=0.3)
+    assert near.parameters["sac_goal_approach_distance"] == 1.0
+    assert near.compute(ROBOT, STILL, 0.1)["sac_goal"]["index"] == 3  # close: beyond the stretch
+    assert far.compute(ROBOT, STILL, 0.1)["sac_goal"]["index"] == 0  # still far: the one seen before it
 
 
 @pytest.mark.parametrize(

@@ -95,7 +95,7 @@ def test_parameters_go_to_the_hybrid_the_dwa_and_the_adapter() -> None:
     ("params", "words"),
     [
         ({"no_such_parameter": 1}, "unknown DWA parameter 'no_such_parameter'"),
-        ({"sac_goal_rule": "nearest"}, "must be one of first_free, first_free_after_blocked"),
+        ({"sac_goal_rule": "nearest"}, "must be one of first_free, first_free_after_blocked, visible"),
         ({"guard_rollout": 1.0}, "hybrid parameter 'guard_rollout' must be a bool"),
         ({"mode": "dwa"}, "the mode is given by the planner name"),
     ],

@@ -135,7 +135,8 @@ HybridDecision HybridPlanner::compute(const Pose2D& pose, const Velocity2D& velo
     closest_hint_ = d.waypoints.closest_index;
     have_closest_hint_ = true;
     d.verdict = checkClearance(costmap_, pose, d.waypoints, rule);
-    d.sac_goal = chooseSacGoal(d.waypoints, d.verdict, costmap_, rule, params_.sac_goal_rule);
+    d.sac_goal = chooseSacGoal(d.waypoints, d.verdict, costmap_, rule, params_.sac_goal_rule,
+                               params_.sac_goal_approach_distance, params_.sac_goal_max_distance);
   }
 
   // The request goes out first, so that an asynchronous source works while the classical planner computes.

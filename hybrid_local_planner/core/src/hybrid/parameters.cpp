@@ -67,10 +67,16 @@ const std::vector<ParameterSlot>& slots() {
       doubleSlot("filter_threshold", "filter", 0.01, 1.0, &P::filter_threshold,
                  "blocked fraction of the window at which the path counts as blocked (tau)"),
       choiceSlot(
-          "sac_goal_rule", "sac", {"first_free", "first_free_after_blocked"},
+          "sac_goal_rule", "sac", {"first_free", "first_free_after_blocked", "visible"},
           [](const P& p) { return static_cast<double>(p.sac_goal_rule); },
           [](P& p, int i) { p.sac_goal_rule = static_cast<SacGoalRule>(i); },
-          "SAC goal: first free waypoint, or first free waypoint beyond the blocked stretch"),
+          "SAC goal: first free waypoint, first free waypoint beyond the blocked stretch, or the farthest "
+          "waypoint in the robot's line of sight"),
+      doubleSlot("sac_goal_approach_distance", "sac", 0.0, 10.0, &P::sac_goal_approach_distance,
+                 "rule visible on a blocked path with nothing seen beyond it: aim before the blocked cell while it "
+                 "is farther than this (m), beyond it when closer"),
+      doubleSlot("sac_goal_max_distance", "sac", 0.0, 10.0, &P::sac_goal_max_distance,
+                 "rule visible: waypoints farther than this from the robot (m) do not count as seen; 0: no limit"),
       doubleSlot("sac_timeout", "sac", 0.001, 10.0, &P::sac_timeout,
                  "time from the start of the cycle until which the SAC answer is awaited (s)"),
       doubleSlot("sac_min_vel_x", "guard", -2.0, 0.0, &P::sac_min_vel_x,
@@ -232,7 +238,15 @@ const char* plannerModeName(PlannerMode mode) {
 }
 
 const char* sacGoalRuleName(SacGoalRule rule) {
-  return rule == SacGoalRule::kFirstFree ? "first_free" : "first_free_after_blocked";
+  switch (rule) {
+    case SacGoalRule::kFirstFree:
+      return "first_free";
+    case SacGoalRule::kFirstFreeAfterBlocked:
+      return "first_free_after_blocked";
+    case SacGoalRule::kVisible:
+      return "visible";
+  }
+  return "unknown";
 }
 
 const char* guardReplacementName(GuardReplacement replacement) {

@@ -22,6 +22,11 @@ enum class SacGoalRule {
   kFirstFree,
   /// The first free waypoint beyond the first blocked stretch of the clearance path (kFirstFree when clear).
   kFirstFreeAfterBlocked,
+  /// The farthest waypoint the robot can see (free, known, no blocking cell on the straight line to it, at most
+  /// sac_goal_max_distance away); on a
+  /// blocked path one seen beyond the blocked stretch, else the farthest seen before it while the blocked cell is
+  /// farther than sac_goal_approach_distance, else the kFirstFreeAfterBlocked goal.
+  kVisible,
 };
 
 /// What replaces a SAC command that the rollout check finds entering a blocked cell.
@@ -54,6 +59,13 @@ struct HybridParameters {
   double filter_threshold = 1.0;
   /// How the SAC goal is picked among the waypoints.
   SacGoalRule sac_goal_rule = SacGoalRule::kFirstFreeAfterBlocked;
+  /// Rule visible, blocked path, no waypoint seen beyond the blocked stretch: while the first blocked cell lies
+  /// farther than this along the path (m), the goal is the farthest waypoint seen before it; closer, the goal is
+  /// the first free waypoint beyond the stretch. Range [0, 10].
+  double sac_goal_approach_distance = 1.0;
+  /// Rule visible: only waypoints at most this far from the robot (straight line, m) are taken as seen; the
+  /// shipped model stalls on far goals. 0: no limit. Range [0, 10].
+  double sac_goal_max_distance = 1.0;
   /// Time from the start of the cycle until which the SAC answer is awaited (s). Range [0.001, 10].
   double sac_timeout = 0.025;
   /// Smallest linear speed SAC may command (m/s; negative: reversing). The guard holds SAC's linear speed to
@@ -135,7 +147,7 @@ std::vector<std::string> validateParameters(HybridParameters& params);
 /// "hybrid", "dwa" or "sac".
 const char* plannerModeName(PlannerMode mode);
 
-/// "first_free" or "first_free_after_blocked".
+/// "first_free", "first_free_after_blocked" or "visible".
 const char* sacGoalRuleName(SacGoalRule rule);
 
 /// "dwa" or "stop".
