@@ -32,7 +32,7 @@
     <param name="local_costmap/robot_base_frame" value="base_link"/>
     <param name="local_costmap/rolling_window" value="true"/>
     <param name="local_costmap/costmap_topic" value="/nav_sim_bridge/local_costmap"/>
-    <param name="local_costmap/footprint" value="[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]"/>
+    <param name="local_costmap/footprint" value="[[0.254, 0.215], [-0.254, 0.215], [-0.254, -0.215], [0.254, -0.215]]"/>
     <rosparam file="$(find hybrid_local_planner)/config/dwa_jackal.yaml" command="load" ns="$(arg planner)"/>
     <rosparam file="$(find hybrid_local_planner)/config/hybrid.yaml" command="load" ns="$(arg planner)/hybrid"/>
     <param if="$(eval arg('planner') == 'HybridPlannerROS')" name="$(arg planner)/hybrid/mode" value="$(arg mode)"/>

@@ -51,7 +51,7 @@
       <param name="local_costmap/robot_base_frame" value="base_link"/>
       <param name="local_costmap/rolling_window" value="true"/>
       <param name="local_costmap/costmap_topic" value="/nav_sim_bridge/local_costmap"/>
-      <param name="local_costmap/footprint" value="[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]"/>
+      <param name="local_costmap/footprint" value="[[0.254, 0.215], [-0.254, 0.215], [-0.254, -0.215], [0.254, -0.215]]"/>
       <param name="local_costmap/footprint_padding" value="0.01"/>
       <rosparam file="$(find hybrid_local_planner)/config/dwa_jackal.yaml" command="load" ns="$(arg _plugin)"/>
       <rosparam if="$(eval arg('planner') != 'dwa')" file="$(find hybrid_local_planner)/config/hybrid.yaml" command="load" ns="$(arg _plugin)/hybrid"/>

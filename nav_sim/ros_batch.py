@@ -26,8 +26,10 @@ import math
 import os
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -103,7 +105,7 @@ def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float)
     log_dir.mkdir(parents=True, exist_ok=True)
     bag.parent.mkdir(parents=True, exist_ok=True)
     bag.unlink(missing_ok=True)
-    port = free_port()
+    port = _own_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", ROS_HOME=str(log_dir))
     cmd = [
         "roslaunch", "--skip-log-check", "hybrid_local_planner", "run_scenario.launch",
@@ -196,45 +198,90 @@ def comparison_markdown(rows: Sequence[dict[str, Any]]) -> str:
     return "\n".join(lines) + "\n"
 
 
+@dataclass
+class _Done:
+    """What one run of the batch gave: its result, metrics row, the bag's warnings and the comparison row."""
+
+    result: RunResult
+    row: dict[str, Any]
+    warnings: list[str]
+    comparison: dict[str, Any] | None
+
+
+_PORT_LOCK = threading.Lock()
+_PORTS_TAKEN: set[int] = set()
+
+
+def _own_port() -> int:
+    """A free port no other run of this batch has been given (parallel runs each need their own master)."""
+    with _PORT_LOCK:
+        while True:
+            port = free_port()
+            if port not in _PORTS_TAKEN:
+                _PORTS_TAKEN.add(port)
+                return port
+
+
+def _one_run(run: RosScenarioRun, out: Path, wall_limit: float, in_process: bool) -> _Done:
+    """Launch one run, analyse its bag and (``in_process``) make the same run in-process."""
+    bag = out / "bags" / f"{run.name}.bag"
+    t0 = time.monotonic()
+    ended, detail = launch_run(run, bag, out / "logs" / run.name, wall_limit)
+    result = _failed(run, detail)
+    warnings: list[str] = []
+    if ended:
+        try:
+            analysed = analyse_bag(bag, bag_options(run), name=Path(run.scenario).stem, planner=run.planner)
+            result, warnings = analysed.result, analysed.warnings
+            result.seed = run.seed
+        except BagError as exc:
+            result = _failed(run, f"bag {bag}: {exc}")
+    m = run_metrics(result)
+    m["bag"] = str(bag)
+    m["wall_s"] = time.monotonic() - t0
+    comparison = None
+    if in_process and result.outcome != "failure":
+        comparison = comparison_row(run, m, run_metrics(in_process_result(run)))
+    return _Done(result, m, warnings, comparison)
+
+
 def run_batch(runs: Sequence[RosScenarioRun], out: Path, wall_limit: float, in_process: bool = False,
-              plots: bool = True, progress: bool = True) -> dict[str, Any]:
-    """Launch every run, analyse its bag, write the summary (and the comparison); returns what was written."""
+              plots: bool = True, progress: bool = True, jobs: int = 1) -> dict[str, Any]:
+    """Launch every run (``jobs`` at a time, each with its own master), analyse its bag, write the
+    summary (and the comparison); returns what was written. The tables keep the order of ``runs``."""
     from nav_sim.plots import plot_scenario_figures
     from nav_sim.report import markdown_table, write_summary
     from nav_sim.scenario import load_scenario
 
-    results: list[RunResult] = []
-    rows: list[dict[str, Any]] = []
-    comparisons: list[dict[str, Any]] = []
+    if jobs < 1:
+        raise ValueError(f"jobs must be >= 1, got {jobs!r}")
     start = time.monotonic()
-    for k, run in enumerate(runs):
-        bag = out / "bags" / f"{run.name}.bag"
-        t0 = time.monotonic()
-        ended, detail = launch_run(run, bag, out / "logs" / run.name, wall_limit)
-        result = _failed(run, detail)
-        warnings: list[str] = []
-        if ended:
+    done: list[_Done | None] = [None] * len(runs)
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        futures = {pool.submit(_one_run, run, out, wall_limit, in_process): k for k, run in enumerate(runs)}
+        for finished, future in enumerate(as_completed(futures), start=1):
+            k = futures[future]
+            run = runs[k]
             try:
-                analysed = analyse_bag(bag, bag_options(run), name=Path(run.scenario).stem, planner=run.planner)
-                result, warnings = analysed.result, analysed.warnings
-                result.seed = run.seed
-            except BagError as exc:
-                result = _failed(run, f"bag {bag}: {exc}")
-        m = run_metrics(result)
-        m["bag"] = str(bag)
-        m["wall_s"] = time.monotonic() - t0
-        rows.append(m)
-        results.append(result)
-        if progress:
-            print(f"[{k + 1}/{len(runs)}] {run.name}: {result.outcome} t={m.get('time', math.nan):.2f} s "
-                  f"({m['wall_s']:.0f} s wall){'; ' + result.message if result.message else ''}", flush=True)
-            for w in warnings:
-                print(f"    warning: {w}", flush=True)
-        if in_process and result.outcome != "failure":
-            comparisons.append(comparison_row(run, m, run_metrics(in_process_result(run))))
+                done[k] = future.result()
+            except Exception as exc:  # noqa: BLE001 - a run that cannot be made is a failed run, the batch goes on
+                m = run_metrics(_failed(run, f"{type(exc).__name__}: {exc}"))
+                m["bag"] = str(out / "bags" / f"{run.name}.bag")
+                m["wall_s"] = math.nan
+                done[k] = _Done(_failed(run, f"{type(exc).__name__}: {exc}"), m, [], None)
+            d = done[k]
+            if progress:
+                print(f"[{finished}/{len(runs)}] {run.name}: {d.result.outcome} t={d.row.get('time', math.nan):.2f} s "
+                      f"({d.row['wall_s']:.0f} s wall){'; ' + d.result.message if d.result.message else ''}", flush=True)
+                for w in d.warnings:
+                    print(f"    warning: {w}", flush=True)
+    finished_runs = [d for d in done if d is not None]
+    results = [d.result for d in finished_runs]
+    rows = [d.row for d in finished_runs]
+    comparisons = [d.comparison for d in finished_runs if d.comparison is not None]
     aggregates = aggregate(rows)
     paths = write_summary(aggregates, rows, out, {"wall_time_s": time.monotonic() - start,
-                                                  "bags": [r["bag"] for r in rows]})
+                                                  "bags": [r["bag"] for r in rows], "jobs": jobs})
     if plots:
         for scenario in sorted({Path(r.scenario).stem for r in runs}):
             ran = [r for r in results if r.scenario == scenario and r.trace is not None]
@@ -270,6 +317,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--run-timeout", type=float, default=900.0, help="wall seconds one run may take (default 900)")
     p.add_argument("--in-process", action="store_true", help="also run each in-process and write comparison.md/.csv")
     p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--jobs", type=int, default=1,
+                   help="runs at a time, each with its own master (default 1; lock-step runs do not depend on it)")
     p.add_argument("--no-plots", action="store_true")
     return p
 
@@ -279,6 +328,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.seeds < 1:
         raise SystemExit(f"error: --seeds must be >= 1, got {args.seeds}")
+    if args.jobs < 1:
+        raise SystemExit(f"error: --jobs must be >= 1, got {args.jobs}")
     scenarios = args.scenario or ["C1", "C2", "C3", "C4"]
     planners = args.planner or list(ROS_PLANNERS)
     try:
@@ -289,7 +340,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     found = subprocess.run(["rospack", "find", "hybrid_local_planner"], capture_output=True, text=True, check=False)
     if found.returncode != 0:
         raise SystemExit("error: ROS cannot find the package hybrid_local_planner; source tools/env.sh first")
-    run_batch(runs, Path(args.out), args.run_timeout, args.in_process, not args.no_plots)
+    run_batch(runs, Path(args.out), args.run_timeout, args.in_process, not args.no_plots, jobs=args.jobs)
     return 0
 
 

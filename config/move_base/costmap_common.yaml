@@ -1,6 +1,8 @@
 # Shared by both costmaps: the Jackal-like footprint (0.508 x 0.430 m), the laser as the
 # obstacle layer's source, the inflation of nav_sim's scenarios. Matches nav_sim's CostmapParams.
-footprint: [[0.254, 0.215], [0.254, -0.215], [-0.254, -0.215], [-0.254, 0.215]]
+# The corners in nav_sim's order (counter-clockwise from the front left): the footprint check
+# rasterises each edge from its first corner to its second, so the order decides edge cells.
+footprint: [[0.254, 0.215], [-0.254, 0.215], [-0.254, -0.215], [0.254, -0.215]]
 footprint_padding: 0.01
 robot_base_frame: base_link
 transform_tolerance: 0.5
