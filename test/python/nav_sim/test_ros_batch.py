@@ -1,0 +1,70 @@
+"""The ROS batch's bookkeeping, without ROS: a run that hangs past its limit, one that cannot be
+made and one whose bag is unreadable are failed runs with their reasons, the batch goes on, and
+the tables keep the order of the runs whatever order parallel runs finish in."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from nav_sim import ros_batch
+from nav_sim.bag_export import run_recorded, write_run_bag
+from nav_sim.batch import Job
+from nav_sim.ros_batch import RosScenarioRun, run_batch
+
+LIMIT = 4.0
+
+
+@pytest.fixture(scope="module")
+def recorded():
+    return run_recorded(Job("C4", "dwa", 1, {}, {"time_limit": LIMIT}))
+
+
+def test_failed_runs_are_recorded_with_their_reason_and_the_batch_goes_on(recorded, tmp_path, monkeypatch):
+    runs = [RosScenarioRun("C4", "dwa", seed, time_limit=LIMIT) for seed in (1, 2, 3, 4)]
+    finished: list[int] = []
+    lock = threading.Lock()
+
+    def fake_launch(run, bag, log_dir, wall_limit):
+        if run.seed == 1:
+            time.sleep(0.5)  # finishes after the others: the tables must still list it first
+            write_run_bag(*recorded, bag)
+            outcome = (True, "")
+        elif run.seed == 2:
+            outcome = (False, f"the ROS run did not end within {wall_limit:.0f} s of wall time (logs in {log_dir})")
+        elif run.seed == 3:
+            raise RuntimeError("rosmaster would not start")
+        else:
+            bag.parent.mkdir(parents=True, exist_ok=True)
+            bag.write_bytes(b"not a bag")
+            outcome = (True, "")
+        with lock:
+            finished.append(run.seed)
+        return outcome
+
+    monkeypatch.setattr(ros_batch, "launch_run", fake_launch)
+    written = run_batch(runs, tmp_path, wall_limit=7.0, in_process=True, plots=False, progress=False, jobs=2)
+
+    assert finished[-1] == 1
+    rows = written["rows"]
+    assert [r["seed"] for r in rows] == [1, 2, 3, 4]
+    ok, hung, crashed, bad_bag = rows
+    assert ok["outcome"] == recorded[0].outcome and ok["time"] == pytest.approx(recorded[0].time, abs=1e-6)
+    assert hung["outcome"] == "failure" and "did not end within 7 s of wall time" in hung["message"]
+    assert crashed["outcome"] == "failure" and "RuntimeError: rosmaster would not start" in crashed["message"]
+    assert bad_bag["outcome"] == "failure" and "cannot read the bag" in bad_bag["message"]
+    # Only the run that gave a bag is compared with its in-process twin.
+    (comparison,) = written["comparisons"]
+    assert comparison["seed"] == 1 and comparison["outcome_in_process"] == ok["outcome"]
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["jobs"] == 2
+    assert (tmp_path / "comparison.md").read_text().count("| C4 dwa seed") == 1
+
+
+def test_jobs_must_be_positive(tmp_path):
+    with pytest.raises(ValueError, match="jobs must be >= 1"):
+        run_batch([RosScenarioRun("C4", "dwa", 0)], Path(tmp_path), 10.0, jobs=0)
