@@ -34,7 +34,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from nav_sim.bag_metrics import DEFAULT_TOPICS, BagError, BagOptions, analyse_bag
+from nav_sim.bag_metrics import DEFAULT_TOPICS, BagError, BagOptions, BagRun, analyse_bag
 from nav_sim.metrics import aggregate, run_metrics
 from nav_sim.ros_runs import free_port, master_up, stop_process_group
 from nav_sim.simulation import RunResult
@@ -222,14 +222,36 @@ def _own_port() -> int:
                 return port
 
 
-def _one_run(run: RosScenarioRun, out: Path, wall_limit: float, in_process: bool) -> _Done:
-    """Launch one run, analyse its bag and (``in_process``) make the same run in-process."""
+def _finished_bag(run: RosScenarioRun, bag: Path) -> BagRun | None:
+    """The analysed bag of an earlier batch when it holds a whole run (the bridge's outcome), else None."""
+    if not bag.is_file():
+        return None
+    try:
+        analysed = analyse_bag(bag, bag_options(run), name=Path(run.scenario).stem, planner=run.planner)
+    except BagError:
+        return None
+    outcome_topic = bag_options(run).topics["outcome"]
+    if any(w.startswith(f"{outcome_topic}: no outcome message") for w in analysed.warnings):
+        return None
+    return analysed
+
+
+def _one_run(run: RosScenarioRun, out: Path, wall_limit: float, in_process: bool, resume: bool = False) -> _Done:
+    """Launch one run (``resume``: unless its bag from an earlier batch holds the whole run), analyse
+    its bag and (``in_process``) make the same run in-process."""
     bag = out / "bags" / f"{run.name}.bag"
     t0 = time.monotonic()
-    ended, detail = launch_run(run, bag, out / "logs" / run.name, wall_limit)
+    earlier = _finished_bag(run, bag) if resume else None
+    if earlier is not None:
+        ended, detail = True, ""
+    else:
+        ended, detail = launch_run(run, bag, out / "logs" / run.name, wall_limit)
     result = _failed(run, detail)
     warnings: list[str] = []
-    if ended:
+    if earlier is not None:
+        result, warnings = earlier.result, earlier.warnings
+        result.seed = run.seed
+    elif ended:
         try:
             analysed = analyse_bag(bag, bag_options(run), name=Path(run.scenario).stem, planner=run.planner)
             result, warnings = analysed.result, analysed.warnings
@@ -246,9 +268,12 @@ def _one_run(run: RosScenarioRun, out: Path, wall_limit: float, in_process: bool
 
 
 def run_batch(runs: Sequence[RosScenarioRun], out: Path, wall_limit: float, in_process: bool = False,
-              plots: bool = True, progress: bool = True, jobs: int = 1) -> dict[str, Any]:
+              plots: bool = True, progress: bool = True, jobs: int = 1, resume: bool = False) -> dict[str, Any]:
     """Launch every run (``jobs`` at a time, each with its own master), analyse its bag, write the
-    summary (and the comparison); returns what was written. The tables keep the order of ``runs``."""
+    summary (and the comparison); returns what was written. The runs start seed by seed (every
+    scenario and planner of the first seed, then the next), so an interrupted batch has covered
+    every combination evenly; the tables keep the order of ``runs``. ``resume`` reuses the bags of
+    an earlier batch in ``out`` that hold a whole run."""
     from nav_sim.plots import plot_scenario_figures
     from nav_sim.report import markdown_table, write_summary
     from nav_sim.scenario import load_scenario
@@ -258,7 +283,8 @@ def run_batch(runs: Sequence[RosScenarioRun], out: Path, wall_limit: float, in_p
     start = time.monotonic()
     done: list[_Done | None] = [None] * len(runs)
     with ThreadPoolExecutor(max_workers=jobs) as pool:
-        futures = {pool.submit(_one_run, run, out, wall_limit, in_process): k for k, run in enumerate(runs)}
+        order = sorted(range(len(runs)), key=lambda k: (runs[k].seed, k))
+        futures = {pool.submit(_one_run, runs[k], out, wall_limit, in_process, resume): k for k in order}
         for finished, future in enumerate(as_completed(futures), start=1):
             k = futures[future]
             run = runs[k]
@@ -319,6 +345,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--jobs", type=int, default=1,
                    help="runs at a time, each with its own master (default 1; lock-step runs do not depend on it)")
+    p.add_argument("--resume", action="store_true",
+                   help="reuse the bags in OUT/bags of an earlier batch that hold a whole run (the bridge's outcome)")
     p.add_argument("--no-plots", action="store_true")
     return p
 
@@ -340,7 +368,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     found = subprocess.run(["rospack", "find", "hybrid_local_planner"], capture_output=True, text=True, check=False)
     if found.returncode != 0:
         raise SystemExit("error: ROS cannot find the package hybrid_local_planner; source tools/env.sh first")
-    run_batch(runs, Path(args.out), args.run_timeout, args.in_process, not args.no_plots, jobs=args.jobs)
+    run_batch(runs, Path(args.out), args.run_timeout, args.in_process, not args.no_plots, jobs=args.jobs,
+              resume=args.resume)
     return 0
 
 

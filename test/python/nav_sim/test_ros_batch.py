@@ -68,3 +68,27 @@ def test_failed_runs_are_recorded_with_their_reason_and_the_batch_goes_on(record
 def test_jobs_must_be_positive(tmp_path):
     with pytest.raises(ValueError, match="jobs must be >= 1"):
         run_batch([RosScenarioRun("C4", "dwa", 0)], Path(tmp_path), 10.0, jobs=0)
+
+
+def test_runs_start_seed_by_seed_and_resume_reuses_only_whole_runs(recorded, tmp_path, monkeypatch):
+    result, sim = recorded
+    runs = [RosScenarioRun(s, "dwa", seed, time_limit=LIMIT) for s in ("C3", "C4") for seed in (1, 2)]
+    bags = tmp_path / "bags"
+    bags.mkdir()
+    write_run_bag(result, sim, bags / "C4_dwa_s1.bag")  # a whole run, from an earlier batch
+    write_run_bag(result, sim, bags / "C3_dwa_s1.bag",  # cut off before the outcome
+                  keep=lambda topic, t: topic != "/nav_sim_bridge/outcome")
+    launched: list[str] = []
+
+    def fake_launch(run, bag, log_dir, wall_limit):
+        launched.append(run.name)
+        return False, "not launched in this test"
+
+    monkeypatch.setattr(ros_batch, "launch_run", fake_launch)
+    written = run_batch(runs, tmp_path, wall_limit=7.0, plots=False, progress=False, resume=True)
+    assert launched == ["C3_dwa_s1", "C3_dwa_s2", "C4_dwa_s2"]
+    assert [r["outcome"] for r in written["rows"]] == ["failure", "failure", result.outcome, "failure"]
+
+    launched.clear()
+    run_batch(runs, tmp_path / "again", wall_limit=7.0, plots=False, progress=False)
+    assert launched == ["C3_dwa_s1", "C4_dwa_s1", "C3_dwa_s2", "C4_dwa_s2"]
