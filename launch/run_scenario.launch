@@ -38,6 +38,8 @@
     <param name="start_trigger" value="$(eval 'cmd_vel' if arg('_harness') else 'goal')"/>
     <param name="send_goal" value="$(eval not arg('_harness'))"/>
     <rosparam if="$(arg _record)" param="await_subscribers">[/run_recorder]</rosparam>
+    <!-- sac and hybrid: the world starts once the SACPlanner service is offered (its model loads slowly). -->
+    <rosparam if="$(eval arg('planner') != 'dwa')" param="await_services">[/sac_planner_service/sac_command]</rosparam>
   </node>
 
   <include if="$(eval arg('planner') != 'dwa')" file="$(find hybrid_local_planner)/launch/sac_service.launch"/>

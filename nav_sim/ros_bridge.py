@@ -29,7 +29,9 @@ the episode's goal once on ``/move_base_simple/goal`` when it has a subscriber, 
 default false), ``exit_on_outcome`` (shut the node down ``exit_delay`` wall seconds after the
 outcome, default false: a ``required`` bridge then ends its launch), ``exit_delay`` (default 2.0),
 ``await_subscribers`` (node names that must subscribe to /odom before the world starts, e.g.
-a bag recorder; default none), ``lock_step`` (default false), ``lock_step_settle`` (wall s, default 0.05) and
+a bag recorder; default none), ``await_services`` (services that must be offered before the world
+starts, e.g. the SACPlanner service, whose model takes a while to load; default none),
+``lock_step`` (default false), ``lock_step_settle`` (wall s, default 0.05) and
 ``lock_step_timeout`` (wall s, default 10).
 
 Lock-step (``~lock_step``): the simulated clock advances one control period (1 /
@@ -66,7 +68,7 @@ from nav_sim.simulation import Simulation
 #: The node's private parameters (see the module doc).
 PARAMETERS = ("scenario", "seed", "real_time_factor", "publish_costmap", "map_frame", "odom_frame",
               "base_frame", "laser_frame", "freeze_on_outcome", "time_limit", "start_trigger", "goal_topic",
-              "send_goal", "await_subscribers", "exit_on_outcome", "exit_delay", "lock_step", "lock_step_settle",
+              "send_goal", "await_subscribers", "await_services", "exit_on_outcome", "exit_delay", "lock_step", "lock_step_settle",
               "lock_step_timeout")
 
 #: When the scenario clock starts: at the robot's goal (or ~start), or with the node.
@@ -129,7 +131,9 @@ class SimBridge:
             raise ValueError("lock_step needs publish_costmap (the controller's cycle is paced by the costmap it gets)")
         awaited = params.get("await_subscribers", [])
         self.await_subscribers = [awaited] if isinstance(awaited, str) else [str(n) for n in awaited]
-        self._subscribers_ready = not self.await_subscribers and not self.lock_step
+        services = params.get("await_services", [])
+        self.await_services = [services] if isinstance(services, str) else [str(n) for n in services]
+        self._subscribers_ready = not self.await_subscribers and not self.await_services and not self.lock_step
         self.missed_commands = 0
         self._command_arrived = threading.Event()
         self._outcome_wall: float | None = None
@@ -419,20 +423,23 @@ class SimBridge:
             self._pending = None  # commands sent while held are not part of the run
 
     def _awaited_ready(self, k: int) -> bool:
-        """True once every node of ``await_subscribers`` subscribes to /odom and, in lock-step,
-        every subscriber of /odom, tf, /scan and the costmap is connected (asked every 10 held steps)."""
+        """True once every node of ``await_subscribers`` subscribes to /odom, every service of
+        ``await_services`` is offered and, in lock-step, every subscriber of /odom, tf, /scan and the
+        costmap is connected (asked every 10 held steps)."""
         if self._subscribers_ready or k % 10:
             return self._subscribers_ready
         import rosgraph
 
         odom = self.odom_pub.resolved_name
         try:
-            _, subscriptions, _ = rosgraph.Master(self.rospy.get_name()).getSystemState()
+            _, subscriptions, offered = rosgraph.Master(self.rospy.get_name()).getSystemState()
         except Exception:  # noqa: BLE001 - the master is busy: ask again later
             return False
         subscribers = {topic: names for topic, names in subscriptions}
         resolved = [self.rospy.resolve_name(n) for n in self.await_subscribers]
         ready = all(n in subscribers.get(odom, []) for n in resolved)
+        services = [self.rospy.resolve_name(n) for n in self.await_services]
+        ready = ready and all(n in {name for name, _ in offered} for n in services)
         if ready and self.lock_step:
             # A message sent before a subscriber's connection is up is lost to it: the first
             # period's costmap, odometry and tf must reach everyone who asked for them.
@@ -441,6 +448,8 @@ class SimBridge:
         self._subscribers_ready = ready
         if ready and resolved:
             self.rospy.loginfo(f"nav_sim_bridge: {', '.join(resolved)} subscribed to {odom}")
+        if ready and services:
+            self.rospy.loginfo(f"nav_sim_bridge: {', '.join(services)} offered")
         return ready
 
     def _pace(self, wall_start: float, simulated: float, held: bool = False) -> None:
