@@ -267,15 +267,35 @@ def _one_run(run: RosScenarioRun, out: Path, wall_limit: float, in_process: bool
     return _Done(result, m, warnings, comparison)
 
 
+def _write_tables(done: Sequence[_Done], out: Path, in_process: bool,
+                  extra: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Path]]:
+    """The summary files (and comparison.md / .csv) of the runs done so far, in the batch's order."""
+    from nav_sim.report import write_summary
+
+    rows = [d.row for d in done]
+    aggregates = aggregate(rows)
+    paths = write_summary(aggregates, rows, out, {**extra, "bags": [r["bag"] for r in rows]})
+    if in_process:
+        comparisons = [d.comparison for d in done if d.comparison is not None]
+        (out / "comparison.md").write_text(comparison_markdown(comparisons))
+        with (out / "comparison.csv").open("w", newline="") as fh:
+            if comparisons:
+                writer = csv.DictWriter(fh, fieldnames=list(comparisons[0]))
+                writer.writeheader()
+                writer.writerows(comparisons)
+    return aggregates, paths
+
+
 def run_batch(runs: Sequence[RosScenarioRun], out: Path, wall_limit: float, in_process: bool = False,
               plots: bool = True, progress: bool = True, jobs: int = 1, resume: bool = False) -> dict[str, Any]:
     """Launch every run (``jobs`` at a time, each with its own master), analyse its bag, write the
     summary (and the comparison); returns what was written. The runs start seed by seed (every
     scenario and planner of the first seed, then the next), so an interrupted batch has covered
-    every combination evenly; the tables keep the order of ``runs``. ``resume`` reuses the bags of
-    an earlier batch in ``out`` that hold a whole run."""
+    every combination evenly; the tables keep the order of ``runs`` and are rewritten after every
+    run, so a long batch can be read as it goes. ``resume`` reuses the bags of an earlier batch in
+    ``out`` that hold a whole run."""
     from nav_sim.plots import plot_scenario_figures
-    from nav_sim.report import markdown_table, write_summary
+    from nav_sim.report import markdown_table
     from nav_sim.scenario import load_scenario
 
     if jobs < 1:
@@ -296,6 +316,9 @@ def run_batch(runs: Sequence[RosScenarioRun], out: Path, wall_limit: float, in_p
                 m["wall_s"] = math.nan
                 done[k] = _Done(_failed(run, f"{type(exc).__name__}: {exc}"), m, [], None)
             d = done[k]
+            _write_tables([x for x in done if x is not None], out, in_process,
+                          {"wall_time_s": time.monotonic() - start, "jobs": jobs, "runs_done": finished,
+                           "runs_planned": len(runs)})
             if progress:
                 print(f"[{finished}/{len(runs)}] {run.name}: {d.result.outcome} t={d.row.get('time', math.nan):.2f} s "
                       f"({d.row['wall_s']:.0f} s wall){'; ' + d.result.message if d.result.message else ''}", flush=True)
@@ -305,9 +328,9 @@ def run_batch(runs: Sequence[RosScenarioRun], out: Path, wall_limit: float, in_p
     results = [d.result for d in finished_runs]
     rows = [d.row for d in finished_runs]
     comparisons = [d.comparison for d in finished_runs if d.comparison is not None]
-    aggregates = aggregate(rows)
-    paths = write_summary(aggregates, rows, out, {"wall_time_s": time.monotonic() - start,
-                                                  "bags": [r["bag"] for r in rows], "jobs": jobs})
+    aggregates, paths = _write_tables(finished_runs, out, in_process,
+                                      {"wall_time_s": time.monotonic() - start, "jobs": jobs,
+                                       "runs_done": len(finished_runs), "runs_planned": len(runs)})
     if plots:
         for scenario in sorted({Path(r.scenario).stem for r in runs}):
             ran = [r for r in results if r.scenario == scenario and r.trace is not None]
@@ -317,12 +340,6 @@ def run_batch(runs: Sequence[RosScenarioRun], out: Path, wall_limit: float, in_p
     written: dict[str, Any] = {"summary": paths["markdown"], "aggregates": aggregates, "rows": rows}
     print(markdown_table(aggregates))
     if in_process:
-        (out / "comparison.md").write_text(comparison_markdown(comparisons))
-        with (out / "comparison.csv").open("w", newline="") as fh:
-            if comparisons:
-                writer = csv.DictWriter(fh, fieldnames=list(comparisons[0]))
-                writer.writeheader()
-                writer.writerows(comparisons)
         print(comparison_markdown(comparisons))
         written["comparisons"] = comparisons
     print(f"results written to {out}")

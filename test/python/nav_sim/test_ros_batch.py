@@ -61,13 +61,36 @@ def test_failed_runs_are_recorded_with_their_reason_and_the_batch_goes_on(record
     (comparison,) = written["comparisons"]
     assert comparison["seed"] == 1 and comparison["outcome_in_process"] == ok["outcome"]
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert summary["jobs"] == 2
+    assert summary["jobs"] == 2 and summary["runs_done"] == summary["runs_planned"] == 4
     assert (tmp_path / "comparison.md").read_text().count("| C4 dwa seed") == 1
 
 
 def test_jobs_must_be_positive(tmp_path):
     with pytest.raises(ValueError, match="jobs must be >= 1"):
         run_batch([RosScenarioRun("C4", "dwa", 0)], Path(tmp_path), 10.0, jobs=0)
+
+
+def test_the_tables_are_rewritten_after_every_run(recorded, tmp_path, monkeypatch):
+    runs = [RosScenarioRun("C4", "dwa", seed, time_limit=LIMIT) for seed in (1, 2)]
+    seen: list[int] = []
+
+    def fake_launch(run, bag, log_dir, wall_limit):
+        if run.seed == 2:  # the tables of the first run appear while the second runs
+            deadline = time.monotonic() + 120
+            while time.monotonic() < deadline:
+                try:
+                    seen.append(json.loads((tmp_path / "summary.json").read_text())["runs_done"])
+                    break
+                except (OSError, ValueError):  # not written yet, or being written
+                    time.sleep(0.1)
+            return False, "not launched in this test"
+        write_run_bag(*recorded, bag)
+        return True, ""
+
+    monkeypatch.setattr(ros_batch, "launch_run", fake_launch)
+    run_batch(runs, tmp_path, wall_limit=7.0, in_process=True, plots=False, progress=False)
+    assert seen == [1]
+    assert json.loads((tmp_path / "summary.json").read_text())["runs_done"] == 2
 
 
 def test_runs_start_seed_by_seed_and_resume_reuses_only_whole_runs(recorded, tmp_path, monkeypatch):
