@@ -38,6 +38,8 @@
     <param name="start_trigger" value="$(eval 'cmd_vel' if arg('_harness') else 'goal')"/>
     <param name="send_goal" value="$(eval not arg('_harness'))"/>
     <rosparam if="$(arg _record)" param="await_subscribers">[/run_recorder]</rosparam>
+    <!-- sac and hybrid: the world starts once the SACPlanner service is offered (its model loads slowly). -->
+    <rosparam if="$(eval arg('planner') != 'dwa')" param="await_services">[/sac_planner_service/sac_command]</rosparam>
   </node>
 
   <include if="$(eval arg('planner') != 'dwa')" file="$(find hybrid_local_planner)/launch/sac_service.launch"/>
@@ -51,7 +53,7 @@
       <param name="local_costmap/robot_base_frame" value="base_link"/>
       <param name="local_costmap/rolling_window" value="true"/>
       <param name="local_costmap/costmap_topic" value="/nav_sim_bridge/local_costmap"/>
-      <param name="local_costmap/footprint" value="[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]"/>
+      <param name="local_costmap/footprint" value="[[0.254, 0.215], [-0.254, 0.215], [-0.254, -0.215], [0.254, -0.215]]"/>
       <param name="local_costmap/footprint_padding" value="0.01"/>
       <rosparam file="$(find hybrid_local_planner)/config/dwa_jackal.yaml" command="load" ns="$(arg _plugin)"/>
       <rosparam if="$(eval arg('planner') != 'dwa')" file="$(find hybrid_local_planner)/config/hybrid.yaml" command="load" ns="$(arg _plugin)/hybrid"/>
