@@ -24,7 +24,7 @@ import dataclasses
 import json
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -32,7 +32,9 @@ from typing import Any
 import numpy as np
 import yaml
 
+from hlp_common.inflation import footprint_radii
 from nav_sim.agents import DiscAgent
+from nav_sim.collision import CollisionChecker
 from nav_sim.costmap import CostmapParams, global_costmap_params
 from nav_sim.global_planner import path_length
 from nav_sim.grid import GridMap
@@ -41,11 +43,14 @@ from nav_sim.loop_timing import LoopTiming
 from nav_sim.map_io import MapFormatError, load_map_yaml
 from nav_sim.move_base import MoveBaseParams
 from nav_sim.robot import RobotParams
-from nav_sim.simulation import Episode, ScenarioError, SimConfig, Simulation
+from nav_sim.simulation import Episode, ScenarioError, SimConfig, Simulation, pose_problem
 from nav_sim.world_builder import WorldFormatError, build_world
 
 #: The paper's scenarios, shipped with the package.
 BUILT_IN = ("C1", "C2", "C3", "C4")
+
+#: How often the start noise is drawn again when a draw puts the robot's footprint on an obstacle.
+START_REDRAWS = 100
 
 
 class ScenarioFormatError(ValueError):
@@ -167,10 +172,7 @@ class Scenario:
         start, goal = (self.goal, self.start) if swapped else (self.start, self.goal)
         if swapped:
             start = (start[0], start[1], _facing(start, goal))
-        sx = start[0] + rng.normal(0.0, self.noise.get("start_xy", 0.0))
-        sy = start[1] + rng.normal(0.0, self.noise.get("start_xy", 0.0))
-        syaw = start[2] + rng.normal(0.0, self.noise.get("start_yaw", 0.0))
-        start = (float(sx), float(sy), float(math.atan2(math.sin(syaw), math.cos(syaw))))
+        start = self._noisy_start(start, rng, int(seed))
         lidar = dataclasses.replace(self.lidar, noise_std=float(self.noise.get("lidar", self.lidar.noise_std)))
         episode = Episode(
             name=self.name,
@@ -194,6 +196,47 @@ class Scenario:
                 plan = Simulation(episode).plan
             episode.agents.append(self._agent(i, spec, rng, plan))
         return episode
+
+    def _start_draw(self, start: tuple[float, float, float], rng: np.random.Generator) -> tuple[float, float, float]:
+        """``start`` with one draw of the start noise."""
+        sx = start[0] + rng.normal(0.0, self.noise.get("start_xy", 0.0))
+        sy = start[1] + rng.normal(0.0, self.noise.get("start_xy", 0.0))
+        syaw = start[2] + rng.normal(0.0, self.noise.get("start_yaw", 0.0))
+        return (float(sx), float(sy), float(math.atan2(math.sin(syaw), math.cos(syaw))))
+
+    @cached_property
+    def _checker(self) -> CollisionChecker:
+        return CollisionChecker(self.world, footprint_radii(self.robot.footprint)[1])
+
+    def _start_problem(self, pose: tuple[float, float, float]) -> str | None:
+        return pose_problem(self.world, self._checker, self.robot.footprint, pose)
+
+    def _noisy_start(
+        self, start: tuple[float, float, float], rng: np.random.Generator, seed: int
+    ) -> tuple[float, float, float]:
+        """The seed's start: ``start`` plus the start noise, redrawn until the robot can stand there.
+
+        The first draw comes from the episode's generator ``rng``, as always, so a seed whose
+        first draw is clear keeps its episode. A draw that puts the footprint on an obstacle
+        (or off the map) is drawn again from a second generator of the seed, up to
+        :data:`START_REDRAWS` times; ``rng`` is not touched by the redraws, so the agents' draws
+        stay those of the seed.
+
+        Raises:
+            ScenarioError: no draw was clear (noise far larger than the free space around the start).
+        """
+        pose = self._start_draw(start, rng)
+        if self._start_problem(pose) is None:
+            return pose
+        redraws = np.random.default_rng([seed, 1])
+        for _ in range(START_REDRAWS):
+            pose = self._start_draw(start, redraws)
+            if self._start_problem(pose) is None:
+                return pose
+        raise ScenarioError(
+            f"scenario {self.name}: no clear start within {START_REDRAWS} draws of the start noise around "
+            f"({start[0]:.3f}, {start[1]:.3f}) for seed {seed}: {self._start_problem(pose)}"
+        )
 
     def _agent(self, i: int, spec: dict[str, Any], rng: np.random.Generator, plan: np.ndarray | None) -> DiscAgent:
         where = f"{self.path}: agents[{i}]"

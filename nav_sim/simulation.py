@@ -187,6 +187,35 @@ class RunResult:
     meta: dict[str, Any] = field(default_factory=dict)
 
 
+def pose_problem(
+    world: GridMap, checker: CollisionChecker, footprint: np.ndarray, pose: tuple[float, float, float]
+) -> str | None:
+    """Why the robot cannot stand at ``pose`` in ``world``, or None when it can.
+
+    Args:
+        world: the static map.
+        checker: the collision checker of ``world`` (its circumscribed radius that of ``footprint``).
+        footprint: the robot's footprint polygon in its own frame.
+        pose: (x, y, yaw).
+
+    Returns:
+        None, or the reason: the pose is not finite, lies outside the map, or the footprint
+        touches an obstacle cell (the message names the pose and the cell).
+    """
+    if not all(math.isfinite(v) for v in pose):
+        return f"{tuple(pose)} is not finite"
+    x0, x1, y0, y1 = world.extent
+    if not (x0 <= pose[0] < x1 and y0 <= pose[1] < y1):
+        return f"({pose[0]:.3f}, {pose[1]:.3f}) lies outside the map"
+    contact = checker.nearest_cell(transform_footprint(footprint, *pose), pose[0], pose[1], 0.0)
+    if contact is not None:
+        return (
+            f"({pose[0]:.3f}, {pose[1]:.3f}) lies in an obstacle "
+            f"(the footprint touches the cell at {contact.point[0]:.3f}, {contact.point[1]:.3f})"
+        )
+    return None
+
+
 class Simulation:
     """One robot in one world, stepped at the physics rate.
 
@@ -256,18 +285,9 @@ class Simulation:
 
     # -- set-up -------------------------------------------------------------------------
     def _check_pose(self, name: str, pose: tuple[float, float, float]) -> None:
-        if not all(math.isfinite(v) for v in pose):
-            raise ScenarioError(f"scenario {self.episode.name}: {name} {pose} is not finite")
-        x0, x1, y0, y1 = self.world.extent
-        if not (x0 <= pose[0] < x1 and y0 <= pose[1] < y1):
-            raise ScenarioError(f"scenario {self.episode.name}: {name} ({pose[0]:.3f}, {pose[1]:.3f}) lies outside the map")
-        polygon = transform_footprint(self.robot.footprint, *pose)
-        contact = self.checker.nearest_cell(polygon, pose[0], pose[1], 0.0)
-        if contact is not None:
-            raise ScenarioError(
-                f"scenario {self.episode.name}: {name} ({pose[0]:.3f}, {pose[1]:.3f}) lies in an obstacle "
-                f"(the footprint touches the cell at {contact.point[0]:.3f}, {contact.point[1]:.3f})"
-            )
+        problem = pose_problem(self.world, self.checker, self.robot.footprint, pose)
+        if problem is not None:
+            raise ScenarioError(f"scenario {self.episode.name}: {name} {problem}")
 
     def _global_costs(self) -> np.ndarray:
         """The global costmap's master grid, combined again only when its layers changed."""

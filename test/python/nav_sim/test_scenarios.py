@@ -1,5 +1,6 @@
 """C1-C4 construction, the UNIX maze, seeded variation, BARN worlds and score."""
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -8,7 +9,7 @@ import pytest
 
 from nav_sim import barn
 from nav_sim.scenario import ScenarioFormatError, load_scenario
-from nav_sim.simulation import Simulation
+from nav_sim.simulation import ScenarioError, Simulation
 
 REPO = Path(__file__).resolve().parents[3]
 
@@ -136,6 +137,46 @@ def test_seeds_vary_start_and_agents_and_repeat_exactly():
     assert a.agents[0].start_time != b.agents[0].start_time
     assert a.start == a2.start and a.agents[0].speed == a2.agents[0].speed
 
+
+
+# Seeds whose first draw of the start noise put the footprint on an obstacle (C2's end in room
+# X lies 0.2 m from its walls; C1's near a wall): the builder draws again until it is clear.
+SEEDS_WITH_A_BLOCKED_FIRST_DRAW = (("C2", 785547), ("C2", 692737), ("C2", 227), ("C2", 241), ("C1", 108))
+
+
+@pytest.mark.parametrize(("name", "seed"), SEEDS_WITH_A_BLOCKED_FIRST_DRAW)
+def test_a_start_drawn_into_an_obstacle_is_drawn_again_until_clear(name, seed):
+    sc = load_scenario(name)
+    nominal = sc.start if seed % 2 == 0 else sc.goal
+    rng = np.random.default_rng([seed, 0])
+    first = [nominal[0] + rng.normal(0.0, 0.05), nominal[1] + rng.normal(0.0, 0.05)]
+    ep = sc.episode(seed)
+    assert ep.start[:2] != pytest.approx(first)  # the first draw was refused
+    sim = Simulation(ep)  # raises ScenarioError when the footprint touches an obstacle
+    assert sim.state.x == ep.start[0] and sim.state.y == ep.start[1]
+    assert math.hypot(ep.start[0] - nominal[0], ep.start[1] - nominal[1]) < 5 * sc.noise["start_xy"]
+    assert sc.episode(seed).start == ep.start  # the redraw is the seed's too
+
+
+def test_a_clear_first_draw_keeps_the_episode_of_its_seed():
+    # Starts and agents as the builder drew them before starts were redrawn (C2 seeds 0 and 1,
+    # C1 seed 3, C3 seed 4): a seed whose first draw is clear keeps exactly its episode.
+    c2 = load_scenario("C2")
+    assert c2.episode(0).start == (9.00628651105467, 4.493394756835435, 0.032021132522164104)
+    assert c2.episode(1).start == (11.51727920960324, 3.5410809071750577, -1.5542707997806238)
+    assert c2.episode(1).agents[0].waypoints.tolist() == [[10.480113546810534, 1.8663027270579406]]
+    assert load_scenario("C1").episode(3).start == (6.002045956069259, 4.772216748434292, 1.5916975959260822)
+    (ped,) = load_scenario("C3").episode(4).agents
+    assert load_scenario("C3").episode(4).start == (1.9674104423694154, 4.9912641353837115, 0.08318619956955985)
+    assert (ped.speed, ped.start_time) == (1.4300596329586082, 1.580836023895602)
+    assert ped.waypoints.tolist() == [[12.876486584377272, 5.060380241397161], [5.876486584377273, 5.060380241397161]]
+
+
+def test_start_noise_that_never_gives_a_clear_start_is_refused_by_name():
+    sc = load_scenario("C2")
+    wild = dataclasses.replace(sc, noise={**sc.noise, "start_xy": 1000.0})  # every draw is off the map
+    with pytest.raises(ScenarioError, match=r"scenario C2: no clear start within 100 draws .* seed 3: .* outside the map"):
+        wild.episode(3)
 
 def test_barn_world_geometry():
     world = barn.barn_world(0)
