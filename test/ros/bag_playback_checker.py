@@ -88,7 +88,14 @@ class Playback:
             self.odom.append((msg.header.stamp.to_sec(), p.x, p.y, yaw))
 
     def wait_until_ready(self) -> None:
-        """The SAC service and the host are up (the node started by roslaunch may load for a while)."""
+        """The SAC service and the host are up (the node started by roslaunch may load for a while).
+
+        Fails at once when this node runs on wall time: it stamps each cmd_vel it receives with its
+        own ROS time, and the rate is judged against the bag's window, whose times are the bag's."""
+        if rospy.rostime.is_wallclock():
+            raise AssertionError("the checker runs on wall time, not on the bag's /clock: /use_sim_time was not true "
+                                 "when it started (set it before any node starts, as the .test files do), so its "
+                                 "cmd_vel receipts would be wall times that never fall inside the bag's window")
         timeout = float(rospy.get_param("~ready_timeout", 600.0))
         service = str(rospy.get_param("~sac_service", "/sac_planner_service/sac_command"))
         if rospy.get_param("~host", "harness") == "move_base":
@@ -300,7 +307,9 @@ class BagPlayback(unittest.TestCase):
             commands = list(self.p.commands)
         start, end = self.cycles[0].header.stamp.to_sec(), self.meta["window"][1]
         stamps = [t for t, _ in commands if start <= t <= end]
-        self.assertGreater(len(stamps), 10)
+        received = f"{commands[0][0]:.2f}-{commands[-1][0]:.2f} s" if commands else "none"
+        self.assertGreater(len(stamps), 10, f"{self.name}: {len(stamps)} cmd_vel receipts between the first cycle at "
+                           f"{start:.2f} s and the window's end at {end:.2f} s (ROS time; {len(commands)} received, at {received})")
         rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
         wanted = 1.0 / self.period
         tolerance = float(rospy.get_param("~rate_tolerance", 0.2))
