@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # Build the gtests and the hlp_core Python module (dwa_core, hybrid) under AddressSanitizer + UndefinedBehaviorSanitizer
 # in their own build folder ($HLP_WORKSPACE/build-sanitize, beside the workspace's main build/, outside
-# the clone like the rest of the workspace), run every gtest and one simulator episode through the
-# sanitized module, and fail on any sanitizer report.
+# the clone like the rest of the workspace), run every gtest and two simulator episodes through the
+# sanitized module (one with the DWA planner, one with the hybrid: the bound hybrid core with our
+# DWA and the shipped SAC model), and fail on any sanitizer report.
 #
 #   bash tools/run_sanitized.sh [--results DIR]
 #
-# --results DIR   also write JUnit XML there (one file per gtest binary, one for the simulator run
+# --results DIR   also write JUnit XML there (one file per gtest binary, one for the simulator runs
 #                 and the report check), for tools/test_summary.py.
 #
 # Environment:
 #   HLP_SANITIZE        sanitizers (default address,undefined)
 #   HLP_SANITIZE_JOBS   build jobs (default 2)
-#   HLP_SANITIZE_SCENARIO / HLP_SANITIZE_SEED   the simulator episode (default C2, seed 0)
+#   HLP_SANITIZE_SCENARIO / HLP_SANITIZE_SEED   the DWA episode (default C2, seed 0)
+#   HLP_SANITIZE_HYBRID_SCENARIO / HLP_SANITIZE_HYBRID_SEED   the hybrid episode (default C3, seed 0:
+#                       the pedestrian blocks the path, SAC drives 18 cycles, the robot reaches the goal)
 #
 # Every report stops the process (halt_on_error, -fno-sanitize-recover=all) and is also written to
 # a log file under the build folder's sanitizer-logs/; any such file fails the run, even if a
@@ -34,6 +37,8 @@ SANITIZERS="${HLP_SANITIZE:-address,undefined}"
 JOBS="${HLP_SANITIZE_JOBS:-2}"
 SCENARIO="${HLP_SANITIZE_SCENARIO:-C2}"
 SEED="${HLP_SANITIZE_SEED:-0}"
+HYBRID_SCENARIO="${HLP_SANITIZE_HYBRID_SCENARIO:-C3}"
+HYBRID_SEED="${HLP_SANITIZE_HYBRID_SEED:-0}"
 SUPPRESSIONS="$REPO/tools/sanitizer/lsan.supp"
 
 say() { printf '[sanitize] %s\n' "$*"; }
@@ -105,6 +110,17 @@ sim_seconds=$(( $(date +%s) - sim_started ))
 tail -n 3 "$LOGS/episode.out"
 [ "$sim_status" -ne 0 ] && failures+=("simulator episode exited with status $sim_status (output: $LOGS/episode.out)")
 
+say "simulator: one hybrid episode ($HYBRID_SCENARIO seed $HYBRID_SEED) through the sanitized hlp_core.hybrid"
+hybrid_started=$(date +%s)
+PYTHONPATH="$module:$REPO:${PYTHONPATH:-}" LD_PRELOAD="$libasan" \
+  ASAN_OPTIONS="$common_asan:detect_leaks=0" \
+  nice -n 10 "$PY" "$REPO/tools/sanitizer/sanitized_episode.py" --expect-module-under "$module" \
+    --planner hybrid --scenario "$HYBRID_SCENARIO" --seed "$HYBRID_SEED" > "$LOGS/hybrid_episode.out" 2>&1
+hybrid_status=$?
+hybrid_seconds=$(( $(date +%s) - hybrid_started ))
+tail -n 3 "$LOGS/hybrid_episode.out"
+[ "$hybrid_status" -ne 0 ] && failures+=("hybrid simulator episode exited with status $hybrid_status (output: $LOGS/hybrid_episode.out)")
+
 mapfile -t reports < <(find "$LOGS" -name 'asan.*' -o -name 'ubsan.*' | sort)
 for r in "${reports[@]}"; do
   say "sanitizer report $r:"
@@ -115,6 +131,7 @@ done
 if [ -n "$RESULTS" ]; then
   "$PY" "$REPO/tools/sanitizer/write_junit.py" "$RESULTS/sanitize-checks.xml" \
     --case "simulator_episode" "$([ "$sim_status" -eq 0 ] && echo "" || echo "exit status $sim_status, see $LOGS/episode.out")" \
+    --case "simulator_hybrid_episode" "$([ "$hybrid_status" -eq 0 ] && echo "" || echo "exit status $hybrid_status, see $LOGS/hybrid_episode.out")" \
     --case "no_sanitizer_reports" "$([ "${#reports[@]}" -eq 0 ] && echo "" || echo "${#reports[@]} report(s): ${reports[*]}")"
 fi
 
@@ -122,4 +139,4 @@ if [ "${#failures[@]}" -gt 0 ]; then
   for f in "${failures[@]}"; do say "FAILED: $f"; done
   exit 1
 fi
-say "ok: ${#gtests[@]} gtest binaries and the simulator episode (${sim_seconds} s) ran with zero sanitizer reports"
+say "ok: ${#gtests[@]} gtest binaries, the DWA episode (${sim_seconds} s) and the hybrid episode (${hybrid_seconds} s) ran with zero sanitizer reports"
