@@ -171,6 +171,23 @@ TEST(MapGrid, FarAwayPlanPoseDoesNotBlock) {
   EXPECT_EQ(grid.distance(0, 5), 19.0);
 }
 
+TEST(MapGrid, PlanPoseWhoseSquaredDistanceOverflowsDoesNotBlock) {
+  testing_support::TestCostmap map(20, 20, 0.1);
+  MapGrid grid;
+  // 1e200 m: the squared length overflows to infinity (this cycle used to loop forever).
+  ASSERT_TRUE(grid.computeFromLocalGoal(map.view, {{0.55, 0.55, 0}, {1.0e200, 0.55, 0}}));
+  EXPECT_EQ(grid.distance(19, 5), 0.0);
+  EXPECT_EQ(grid.distance(0, 5), 19.0);
+  ASSERT_TRUE(grid.computeFromPath(map.view, {{0.55, 0.55, 0}, {1.0e200, 0.55, 0}}));
+  EXPECT_EQ(grid.distance(19, 5), 0.0);
+  // A segment crossing the map from -1e200 to 1e200 (doubles there are 1e184 m apart): it must return, whatever
+  // cells its rounded poses hit; the clipped run once started beyond 2^53 poses, where a double counter stalls.
+  static_cast<void>(grid.computeFromLocalGoal(map.view, {{-1.0e200, 0.55, 0}, {1.0e200, 0.55, 0}}));
+  // The length itself is infinite: only the poses themselves are visited.
+  ASSERT_TRUE(grid.computeFromLocalGoal(map.view, {{0.55, 0.55, 0}, {1.7e308, 0.55, 0}, {-1.7e308, 0.55, 0}}));
+  EXPECT_EQ(grid.distance(5, 5), 0.0);
+}
+
 }  // namespace
 }  // namespace dwa
 }  // namespace hybrid_local_planner

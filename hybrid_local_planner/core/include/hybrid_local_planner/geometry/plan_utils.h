@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "hybrid_local_planner/costmap_view.h"
 #include "hybrid_local_planner/types.h"
@@ -99,8 +100,11 @@ void visitDensifiedPlan(const Plan& plan, double resolution, Visitor&& visit, co
     const double x = plan[i].x;
     const double y = plan[i].y;
     const double sq = (x - last_x) * (x - last_x) + (y - last_y) * (y - last_y);
-    if (sq > min_sq) {
-      const double steps = std::ceil(std::sqrt(sq) / resolution);
+    // A squared length that overflows is measured again without the square; a length that is itself
+    // infinite has no evenly spaced poses to insert.
+    const double steps = std::isinf(sq) ? std::ceil(std::hypot(x - last_x, y - last_y) / resolution)
+                                        : std::ceil(std::sqrt(sq) / resolution);
+    if (sq > min_sq && std::isfinite(steps)) {
       const double step_x = (x - last_x) / steps;
       const double step_y = (y - last_y) / steps;
       double first = 1.0;
@@ -118,6 +122,13 @@ void visitDensifiedPlan(const Plan& plan, double resolution, Visitor&& visit, co
           first = steps;
           last = steps - 1.0;
         }
+        // Far from the origin the clipped range is rounded to the poses' spacing in doubles; no more
+        // poses than fit across the box (with the slack above) can lie in it.
+        const double across = std::hypot(box->max_x - box->min_x, box->max_y - box->min_y);
+        const double most = std::ceil(across / std::hypot(step_x, step_y)) + 8.0;
+        if (last - first + 1.0 > most) {
+          last = first + most - 1.0;
+        }
         outside_before = first > 1.0;
         outside_after = last < steps - 1.0 && last >= first;
         if (first > last) {
@@ -127,7 +138,10 @@ void visitDensifiedPlan(const Plan& plan, double resolution, Visitor&& visit, co
       if (outside_before && !visit(last_x + step_x, last_y + step_y)) {
         return;
       }
-      for (double j = first; j <= last; ++j) {
+      // An integer count: beyond 2^53 adding 1 to a double no longer changes it.
+      const double count = last >= first ? last - first + 1.0 : 0.0;
+      for (std::uint64_t k = 0; static_cast<double>(k) < count; ++k) {
+        const double j = first + static_cast<double>(k);
         if (!visit(last_x + j * step_x, last_y + j * step_y)) {
           return;
         }
