@@ -439,7 +439,8 @@ class SimBridge:
         resolved = [self.rospy.resolve_name(n) for n in self.await_subscribers]
         ready = all(n in subscribers.get(odom, []) for n in resolved)
         services = [self.rospy.resolve_name(n) for n in self.await_services]
-        ready = ready and all(n in {name for name, _ in offered} for n in services)
+        offered_names = {name for name, _ in offered}
+        ready = ready and all(n in offered_names for n in services)
         if ready and self.lock_step:
             # A message sent before a subscriber's connection is up is lost to it: the first
             # period's costmap, odometry and tf must reach everyone who asked for them.
