@@ -93,6 +93,11 @@ class EnvConfig:
             (this module's), ``handover`` (the hand-over worlds of the training-only package
             ``sac_training``) or ``mixed`` (each episode one or the other).
         handover_fraction: share of hand-over episodes when ``scenarios`` is ``mixed``.
+        handover_oblivious_fraction: chance that a hand-over walker of an avoidable kind (head-on, stopping on the
+            plan ahead of the robot; crossing before the robot gets there) never yields to the robot (0: none, and
+            the episodes are exactly those drawn without the option).
+        handover_goal_rules: the SAC goal rules of the hand-over episodes, one drawn per episode: ``first_free``,
+            ``after_blocked``, ``visible`` (the hybrid's farthest waypoint in sight).
     """
 
     control_period: float = 0.2
@@ -107,6 +112,8 @@ class EnvConfig:
     scenario: ScenarioParams = field(default_factory=ScenarioParams)
     scenarios: str = "synthetic"
     handover_fraction: float = 0.5
+    handover_oblivious_fraction: float = 0.0
+    handover_goal_rules: tuple[str, ...] = ("first_free", "after_blocked")
 
     def with_moving_obstacles(self, count: int) -> EnvConfig:
         """This configuration with up to ``count`` moving discs per scenario (0: none)."""
@@ -154,6 +161,8 @@ class SacPlannerEnv(gym.Env):
         self.movers = np.zeros((0, 5))
         """Moving discs now, one row (x, y, vx, vy, radius) each."""
         self._held_for = np.zeros(0)
+        self._mover_oblivious = np.zeros(0, dtype=bool)
+        self._mover_stop = np.zeros(0)
         self.pose = np.zeros(3)
         self.velocity = np.zeros(2)
         self.steps = 0
@@ -199,6 +208,8 @@ class SacPlannerEnv(gym.Env):
         self._static_occupancy = scenario.lethal.astype(np.float32)
         self.movers = np.array([[m.x, m.y, m.vx, m.vy, m.radius] for m in scenario.movers], dtype=np.float64).reshape(-1, 5)
         self._held_for = np.zeros(len(self.movers))
+        self._mover_oblivious = np.array([m.oblivious for m in scenario.movers], dtype=bool)
+        self._mover_stop = np.array([m.stop_time for m in scenario.movers], dtype=np.float64)
         self._draw_movers()
         self.pose = np.array(scenario.start, dtype=np.float64)
         self.velocity = np.array(velocity, dtype=np.float64)
@@ -231,12 +242,14 @@ class SacPlannerEnv(gym.Env):
     def _apply_limits(self, command: np.ndarray) -> np.ndarray:
         return np.array(limit_velocity(tuple(self.velocity), tuple(command), self.config.limits, self.config.control_period))
 
-    def _advance_movers(self, x: float, y: float, dt: float) -> None:
-        """Move the discs by ``dt``, holding those whose step would walk them into the robot at (x, y); a disc held
-        for longer than moving_yield_patience steps aside until its line passes the robot at a distance."""
+    def _advance_movers(self, x: float, y: float, dt: float, t: float = 0.0) -> None:
+        """Move the discs by ``dt`` from episode time ``t`` (a disc stops for good at its stop time), holding those
+        whose step would walk them into the robot at (x, y) unless they are oblivious; a disc held for longer than
+        moving_yield_patience steps aside until its line passes the robot at a distance."""
         p = self.config.scenario
         old = self.movers[:, 0:2]
-        step = self.movers[:, 2:4] * dt
+        moving = np.clip(self._mover_stop - t, 0.0, dt)
+        step = self.movers[:, 2:4] * moving[:, None]
         new = old + step
         if p.moving_yield_gap >= 0.0:
             to_robot = np.array([x, y]) - old
@@ -246,7 +259,7 @@ class SacPlannerEnv(gym.Env):
             norm = np.hypot(step[:, 0], step[:, 1])
             safe = np.maximum(norm, 1e-12)
             lateral = np.where(norm > 0.0, np.abs(step[:, 0] * to_robot[:, 1] - step[:, 1] * to_robot[:, 0]) / safe, d_old)
-            in_the_way = (d_new < d_old) & (lateral < reach)
+            in_the_way = (d_new < d_old) & (lateral < reach) & ~self._mover_oblivious
             hold = in_the_way & (d_new < reach)
             self._held_for = np.where(hold, self._held_for + dt, np.where(in_the_way, self._held_for, 0.0))
             new[hold] = old[hold]
@@ -264,11 +277,11 @@ class SacPlannerEnv(gym.Env):
         v, w = (float(value) for value in self.velocity)
         radius = self.config.scenario.robot_radius
         x, y, yaw = (float(value) for value in self.pose)
-        for _ in range(self.config.integration_substeps):
+        for k in range(self.config.integration_substeps):
             x, y, yaw = advance_pose(x, y, yaw, v, w, sub_dt)
             hit_mover = False
             if len(self.movers):
-                self._advance_movers(x, y, sub_dt)
+                self._advance_movers(x, y, sub_dt, self.steps * self.config.control_period + k * sub_dt)
                 hit_mover = bool(np.any(np.hypot(self.movers[:, 0] - x, self.movers[:, 1] - y) < radius + self.movers[:, 4]))
             if hit_mover or self._clearance_at(x, y) < radius:
                 self.pose = np.array([x, y, yaw])

@@ -17,6 +17,10 @@ from sac_inference.env import EnvConfig, SacPlannerEnv
 SCENARIO_SETS = ("synthetic", "handover", "mixed")
 """Values of EnvConfig.scenarios."""
 
+HANDOVER_GOAL_RULES = ("first_free", "after_blocked", "visible")
+"""Values of EnvConfig.handover_goal_rules (sac_training.waypoints.GOAL_RULES, named here so that options can be
+checked without loading the training package)."""
+
 
 def make_env(config: EnvConfig | None = None, difficulty: float = 1.0) -> gym.Env:
     """A fresh environment for ``config`` (default EnvConfig()) at ``difficulty``.

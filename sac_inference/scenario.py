@@ -8,7 +8,11 @@ from them and lie in the same connected region of the space the robot disc can o
 Moving discs (off by default, ``moving_obstacles_max``) stand for people and other robots:
 each moves in a straight line at constant velocity, timed to cross the start-goal line, and
 passes through static obstacles. They are not part of the static grids; the environment
-draws them into the costmap at every step.
+draws them into the costmap at every step. They keep their distance from the robot unless
+drawn oblivious (``moving_oblivious_fraction``); only discs a careful robot can avoid are:
+head-on discs that stop for good on the start-goal line ahead of the robot, and crossing discs
+that have left the robot's way before the robot, at the speed the timing assumes, gets there;
+neither comes near the robot's start.
 """
 
 from __future__ import annotations
@@ -56,6 +60,20 @@ class ScenarioParams:
         moving_yield_patience: a disc held this long (s) steps aside: it moves at right angles to its velocity, away
             from the robot, at moving_sidestep_speed until it can pass, and goes on along the shifted line.
         moving_sidestep_speed: speed (m/s) of that sideways step.
+        moving_oblivious_fraction: chance that a moving disc is drawn oblivious: it never yields to the robot. A
+            head-on one then stops for good on the start-goal line (at its crossing point), both are retimed so that
+            the head-on one stops, and the crossing one leaves the robot's way, before the robot gets there; a draw that cannot be made so (too near the start,
+            blocking the goal or the only way, no time) stays a yielding disc. 0 draws nothing extra, so the
+            episodes stay exactly those drawn without the option.
+        moving_oblivious_clearance: an oblivious disc's whole route keeps its centre at least its radius + the robot
+            radius + this (m) from the robot's start, so a robot that stays where it starts is never touched.
+        moving_oblivious_goal_clearance: an oblivious head-on disc stops at least its radius + the robot radius + this
+            (m) from the goal.
+        moving_oblivious_short_min: the robot, at moving_robot_speed_guess straight along the start-goal line, is
+            still at least this much (m) short of an oblivious disc's way (its radius + the robot radius on either
+            side of its line) when a crossing disc has left it, or of an oblivious head-on disc's stop when it stops.
+        moving_oblivious_short_max: at most this much (m) short (crossing discs).
+        moving_robot_speed_guess: speed (m/s) assumed for the robot when timing oblivious discs.
     """
 
     world_size: float = 12.8
@@ -83,6 +101,16 @@ class ScenarioParams:
     moving_yield_gap: float = 0.1
     moving_yield_patience: float = 1.0
     moving_sidestep_speed: float = 0.5
+    moving_oblivious_fraction: float = 0.0
+    moving_oblivious_clearance: float = 0.2
+    moving_oblivious_goal_clearance: float = 0.3
+    moving_oblivious_short_min: float = 0.3
+    moving_oblivious_short_max: float = 1.5
+    moving_robot_speed_guess: float = 0.4
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.moving_oblivious_fraction <= 1.0:
+            raise ValueError(f"moving_oblivious_fraction must be in [0, 1], got {self.moving_oblivious_fraction!r}")
 
 
 @dataclass(frozen=True)
@@ -95,6 +123,8 @@ class MovingDisc:
         vx: velocity along x (m/s).
         vy: velocity along y (m/s).
         radius: disc radius (m).
+        oblivious: moves whatever the robot does (never stands still or steps aside for it).
+        stop_time: from this time (s) on the disc stands still for good (inf: it never stops).
     """
 
     x: float
@@ -102,6 +132,8 @@ class MovingDisc:
     vx: float
     vy: float
     radius: float
+    oblivious: bool = False
+    stop_time: float = math.inf
 
 
 @dataclass
@@ -247,12 +279,14 @@ class ScenarioGenerator:
             lethal = self._layout(rng, difficulty, (sx, sy), (gx, gy))
             clearance = self._clearance(lethal)
             if self._solvable(clearance, (sx, sy), (gx, gy)):
-                movers = self._movers(rng, difficulty, (sx, sy), (gx, gy)) if p.moving_obstacles_max > 0 else ()
+                movers = self._movers(rng, difficulty, (sx, sy), (gx, gy), lethal) if p.moving_obstacles_max > 0 else ()
                 return self._finish(lethal, clearance, (sx, sy, yaw), (gx, gy), movers)
         lethal = np.zeros((self.cells, self.cells), dtype=bool)
         return self._finish(lethal, self._clearance(lethal), (sx, sy, yaw), (gx, gy))
 
-    def _movers(self, rng: np.random.Generator, difficulty: float, start: tuple[float, float], goal: tuple[float, float]) -> tuple[MovingDisc, ...]:
+    def _movers(
+        self, rng: np.random.Generator, difficulty: float, start: tuple[float, float], goal: tuple[float, float], lethal: np.ndarray | None = None
+    ) -> tuple[MovingDisc, ...]:
         """Discs timed to cross the start-goal line; a draw that would start too near the robot is dropped."""
         p = self.params
         sx, sy = start
@@ -265,15 +299,69 @@ class ScenarioGenerator:
             cross_x = sx + along * math.cos(heading)
             cross_y = sy + along * math.sin(heading)
             # Mostly across the line, sometimes head-on.
-            direction = heading + math.pi if rng.random() < 0.25 else heading + rng.choice([-1.0, 1.0]) * rng.uniform(math.pi / 4, 3 * math.pi / 4)
+            head_on = rng.random() < 0.25
+            direction = heading + math.pi if head_on else heading + rng.choice([-1.0, 1.0]) * rng.uniform(math.pi / 4, 3 * math.pi / 4)
             speed = rng.uniform(p.moving_speed_min, p.moving_speed_max)
             radius = rng.uniform(p.moving_radius_min, p.moving_radius_max)
             crossing_time = rng.uniform(0.5, p.moving_crossing_time_max)
             vx, vy = speed * math.cos(direction), speed * math.sin(direction)
             x0, y0 = cross_x - vx * crossing_time, cross_y - vy * crossing_time
-            if math.hypot(x0 - sx, y0 - sy) >= radius + p.robot_radius + p.moving_start_clearance:
-                movers.append(MovingDisc(x0, y0, vx, vy, radius))
+            mover = MovingDisc(x0, y0, vx, vy, radius)
+            if p.moving_oblivious_fraction > 0.0 and rng.random() < p.moving_oblivious_fraction:
+                mover = self._oblivious(rng, mover, head_on, along, length, heading, direction, crossing_time, start, lethal) or mover
+            if math.hypot(mover.x - sx, mover.y - sy) >= radius + p.robot_radius + p.moving_start_clearance:
+                movers.append(mover)
         return tuple(movers)
+
+    def _oblivious(
+        self,
+        rng: np.random.Generator,
+        mover: MovingDisc,
+        head_on: bool,
+        along: float,
+        length: float,
+        heading: float,
+        direction: float,
+        crossing_time: float,
+        start: tuple[float, float],
+        lethal: np.ndarray | None,
+    ) -> MovingDisc | None:
+        """The oblivious version of ``mover`` (crossing the start-goal line ``along`` m from the start at
+        ``crossing_time``), or None when no avoidable one can be made of it."""
+        p = self.params
+        sx, sy = start
+        reach = mover.radius + p.robot_radius
+        speed = math.hypot(mover.vx, mover.vy)
+        cross_x, cross_y = sx + along * math.cos(heading), sy + along * math.sin(heading)
+        if head_on:
+            # Walks down the line at the robot and stops for good at its crossing point, retimed to get there while
+            # the robot, at the guessed speed, is still the short distance from touching it.
+            if along < reach + p.moving_oblivious_clearance or length - along < reach + p.moving_oblivious_goal_clearance:
+                return None
+            latest = (along - reach - p.moving_oblivious_short_min) / p.moving_robot_speed_guess
+            if latest < 0.5:
+                return None
+            if lethal is not None:
+                with_it = lethal.copy()
+                self._draw_disc(with_it, cross_x, cross_y, mover.radius)
+                goal = (sx + length * math.cos(heading), sy + length * math.sin(heading))
+                if not self._solvable(self._clearance(with_it), start, goal):
+                    return None
+            crossing_time = rng.uniform(0.5, min(latest, p.moving_crossing_time_max))
+            x0, y0 = cross_x - mover.vx * crossing_time, cross_y - mover.vy * crossing_time
+            return MovingDisc(x0, y0, mover.vx, mover.vy, mover.radius, oblivious=True, stop_time=crossing_time)
+        # Crosses, and has left the robot's way (its centre reach beyond the line) before the robot, straight along
+        # the line at the guessed speed, is within the short distance of that way.
+        sin_angle = abs(math.sin(direction - heading))
+        if along * sin_angle < reach + p.moving_oblivious_clearance:
+            return None
+        enter = along - reach / sin_angle
+        short = rng.uniform(p.moving_oblivious_short_min, p.moving_oblivious_short_max)
+        latest = (enter - short) / p.moving_robot_speed_guess - reach / (speed * sin_angle)
+        if latest < 0.5:
+            return None
+        crossing_time = rng.uniform(0.5, min(latest, p.moving_crossing_time_max))
+        return MovingDisc(cross_x - mover.vx * crossing_time, cross_y - mover.vy * crossing_time, mover.vx, mover.vy, mover.radius, oblivious=True)
 
     def _clearance(self, lethal: np.ndarray) -> np.ndarray:
         if not lethal.any():

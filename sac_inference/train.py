@@ -13,9 +13,10 @@ highest validation success so far), ``final_actor.pt`` and ``learning_curve.png`
 and return against environment steps, training and validation, redrawn at every validation).
 
 The observation (``--observation-version polar-v1|polar-v2``, ``--history-frames``) and the
-episodes (``--scenarios synthetic|handover|mixed``, ``--handover-fraction``) are options;
-they are saved with every actor, so export and selection rebuild the same network and
-environment.
+episodes (``--scenarios synthetic|handover|mixed``, ``--handover-fraction``,
+``--handover-oblivious-fraction``, ``--moving-oblivious-fraction``, ``--handover-goal-rules``)
+are options; they are saved with every actor, so export and selection rebuild the same
+network and environment.
 
 CPU threads: torch's OpenMP workers busy-wait between operations. On a dedicated 2-core
 machine that is twice as fast as ``OMP_WAIT_POLICY=PASSIVE`` (measured 42 vs 21 updates/s);
@@ -42,7 +43,7 @@ import torch.nn.functional as F
 from tqdm import tqdm
 
 from sac_inference.env import EnvConfig
-from sac_inference.env_factory import SCENARIO_SETS, make_env
+from sac_inference.env_factory import HANDOVER_GOAL_RULES, SCENARIO_SETS, make_env
 from sac_inference.evaluation import Purpose, evaluate, reset_episode
 from sac_inference.learning_curve import plot_learning_curve
 from sac_inference.networks import ENCODER_CHANNELS, ActorHead, DeterministicActor, TwinCritic
@@ -91,6 +92,12 @@ class TrainOptions:
         history_frames: cost frames of a ``polar-v2`` observation (current one included), one control period apart.
         scenarios: ``synthetic`` (sac_inference.scenario), ``handover`` (sac_training's hand-over worlds) or ``mixed``.
         handover_fraction: share of hand-over episodes when scenarios is ``mixed``.
+        handover_oblivious_fraction: chance that a hand-over walker of an avoidable kind never yields to the robot
+            (head-on walkers that stop for good on the plan ahead of it, crossing walkers that pass before it gets
+            there; see sac_training.people). 0: every person yields, the episodes are exactly those without the option.
+        moving_oblivious_fraction: the same for the moving discs of the synthetic scenarios (sac_inference.scenario).
+        handover_goal_rules: comma-separated SAC goal rules of the hand-over episodes, one drawn per episode:
+            ``first_free``, ``after_blocked``, ``visible`` (the hybrid's farthest waypoint in sight).
         plot: redraw ``learning_curve.png`` at every validation and at the end.
         curriculum_start: obstacle difficulty at the start of training.
         curriculum_env_steps: env steps over which difficulty rises linearly to 1.
@@ -147,6 +154,9 @@ class TrainOptions:
     history_frames: int = 3
     scenarios: str = "synthetic"
     handover_fraction: float = 0.5
+    handover_oblivious_fraction: float = 0.0
+    moving_oblivious_fraction: float = 0.0
+    handover_goal_rules: str = "first_free,after_blocked"
     curriculum_start: float = 0.3
     curriculum_env_steps: int = 30_000
     validate_every: int = 20_000
@@ -170,9 +180,20 @@ class TrainOptions:
             raise ValueError(f"scenarios must be one of {', '.join(SCENARIO_SETS)}, got {self.scenarios!r}")
         if not 0.0 <= self.handover_fraction <= 1.0:
             raise ValueError(f"handover_fraction must be in [0, 1], got {self.handover_fraction}")
+        for name in ("handover_oblivious_fraction", "moving_oblivious_fraction"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise ValueError(f"{name} must be in [0, 1], got {getattr(self, name)}")
+        rules = self.goal_rules()
+        if not rules or any(rule not in HANDOVER_GOAL_RULES for rule in rules):
+            raise ValueError(f"handover_goal_rules must be a comma-separated list of {', '.join(HANDOVER_GOAL_RULES)}, got {self.handover_goal_rules!r}")
         self.encoder_channels = tuple(int(c) for c in self.encoder_channels)
         if self.critic_warmup_updates < 0:
             raise ValueError(f"critic_warmup_updates must be >= 0, got {self.critic_warmup_updates}")
+
+
+    def goal_rules(self) -> tuple[str, ...]:
+        """handover_goal_rules as a tuple."""
+        return tuple(part.strip() for part in self.handover_goal_rules.split(",") if part.strip())
 
 
 class ReplayBuffer:
@@ -497,16 +518,24 @@ def save_actor(agent: SacAgent, env_config: EnvConfig, path: Path, extra: dict) 
 
 def training_env_config(options: TrainOptions, env_config: EnvConfig | None = None) -> EnvConfig:
     """The environment configuration a run trains in: ``env_config`` (default EnvConfig()) with the options'
-    moving discs, observation version and scenario set."""
+    moving discs, oblivious people, observation version, scenario set and goal rules."""
     env_config = env_config or EnvConfig()
     if options.moving_obstacles_max > 0:
         env_config = env_config.with_moving_obstacles(options.moving_obstacles_max)
         env_config = dataclasses.replace(
             env_config, scenario=dataclasses.replace(env_config.scenario, moving_speed_min=options.moving_speed_min, moving_speed_max=options.moving_speed_max)
         )
+    if options.moving_oblivious_fraction > 0.0:
+        env_config = dataclasses.replace(env_config, scenario=dataclasses.replace(env_config.scenario, moving_oblivious_fraction=options.moving_oblivious_fraction))
     if options.observation_version != POLAR_V1:
         env_config = env_config.with_history_frames(options.history_frames)
-    return dataclasses.replace(env_config, scenarios=options.scenarios, handover_fraction=options.handover_fraction)
+    return dataclasses.replace(
+        env_config,
+        scenarios=options.scenarios,
+        handover_fraction=options.handover_fraction,
+        handover_oblivious_fraction=options.handover_oblivious_fraction,
+        handover_goal_rules=options.goal_rules(),
+    )
 
 
 def options_from_dict(saved: dict) -> TrainOptions:

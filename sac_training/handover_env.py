@@ -9,8 +9,8 @@ inscribed radius (nav_sim.costmap.LocalCostmap: static layer of the known map, o
 layer, inflation layer; unknown cells where nothing was seen yet when ``track_unknown_space``
 is drawn); then the goal is handed over as the hybrid planner does (waypoints.py): 8
 waypoints along the plan inside the local costmap, the SAC goal the first free one (or the
-first free one after a blocked stretch, drawn per episode), moving on as the robot
-progresses. The observation is the polar observation of that costmap (polar-v1 or polar-v2,
+first free one after a blocked stretch, drawn per episode; the hybrid's ``visible`` rule as an
+option), moving on as the robot progresses. People yield to the robot unless drawn oblivious. The observation is the polar observation of that costmap (polar-v1 or polar-v2,
 from the EnvConfig's spec); the reward is the seed's (reward.py), with distance and bearing
 progress measured towards the goal that the observation showed, R_max on reaching the end of
 the plan, and G(s') over the true obstacles and people. The action maps onto the robot limits
@@ -44,7 +44,15 @@ from sac_inference.frame_history import FrameHistory
 from sac_inference.observation import VECTOR_LIMIT, VECTOR_SIZE, build_observation, goal_in_robot_frame
 from sac_inference.reward import gaussian_kernel, proximity_penalty, step_reward
 from sac_training.handover_world import AppearingObstacle, HandoverWorld, WorldGenerator, WorldParams
-from sac_training.waypoints import GOAL_RULES, PlanFollower, WaypointParams, sac_goal, waypoint_blocked
+from sac_training.waypoints import (
+    DEFAULT_GOAL_RULE_MIX,
+    GOAL_RULES,
+    PlanFollower,
+    WaypointParams,
+    sac_goal,
+    visible_goal,
+    waypoint_blocked,
+)
 
 
 @dataclass(frozen=True)
@@ -56,7 +64,8 @@ class HandoverParams:
         waypoints: the hybrid's waypoint hand-over.
         costmap: the local costmap (nav_sim's defaults: 6 m x 6 m, 0.05 m, obstacle range 2.5 m, raytrace range 3 m, inflation 0.55 m).
         lidar: the LiDAR (nav_sim's defaults: 360 beams, 0.4-10 m, 0.01 m noise).
-        goal_rule: ``first_free``, ``after_blocked`` or ``mixed`` (one of the two per episode).
+        goal_rule: ``first_free``, ``after_blocked``, ``visible`` or ``mixed`` (one of goal_rule_mix per episode).
+        goal_rule_mix: the rules a ``mixed`` goal_rule draws from, one per episode with equal chances.
         goal_tolerance: success when the robot is this close (m) to the end of the plan.
         max_steps: episode step limit (truncation).
         lost_distance: the episode fails when the robot is farther than this (m) from every plan point.
@@ -68,7 +77,8 @@ class HandoverParams:
         yield_gap: people keep their distance: a walker stands still for a substep whenever that step would bring it
             nearer to the robot and its centre within its radius + the robot's circumscribed radius + this gap (m)
             of the robot's centre; it walks on (its timetable delayed) once the robot has made room. Negative: people
-            walk their timetable whatever the robot does.
+            walk their timetable whatever the robot does. Oblivious walkers (world.people.oblivious_fraction) never
+            yield.
         yield_patience: a walker held this long (s) steps aside: it moves at right angles to its way, away from
             the robot, at sidestep_speed until it can pass, and walks on along a line shifted by that much.
         sidestep_speed: speed (m/s) of that sideways step.
@@ -79,6 +89,7 @@ class HandoverParams:
     costmap: CostmapParams = field(default_factory=CostmapParams)
     lidar: LidarParams = field(default_factory=LidarParams)
     goal_rule: str = "mixed"
+    goal_rule_mix: tuple[str, ...] = DEFAULT_GOAL_RULE_MIX
     goal_tolerance: float = 0.3
     max_steps: int = 250
     lost_distance: float = 3.0
@@ -100,13 +111,16 @@ class HandoverEnv(gym.Env):
         """Args:
         config: observation spec, robot limits, reward constants and control period (the EnvConfig's).
         difficulty: in [0, 1], scales people, unmapped and appearing obstacles.
-        params: the hand-over configuration (defaults if None).
+        params: the hand-over configuration (None: handover_params(config)).
         """
         super().__init__()
         self.config = config or EnvConfig()
-        self.params = params or HandoverParams()
+        self.params = params or handover_params(self.config)
         if self.params.goal_rule not in (*GOAL_RULES, "mixed"):
-            raise ValueError(f"unknown goal rule {self.params.goal_rule!r}")
+            raise ValueError(f"unknown goal rule {self.params.goal_rule!r}; known: {', '.join(GOAL_RULES)}, mixed")
+        unknown = [rule for rule in self.params.goal_rule_mix if rule not in GOAL_RULES]
+        if not self.params.goal_rule_mix or unknown:
+            raise ValueError(f"goal_rule_mix needs one or more of {', '.join(GOAL_RULES)}, got {self.params.goal_rule_mix!r}")
         self.set_difficulty(difficulty)
         spec = self.config.polar
         if spec.history_frames > 1 and abs(spec.frame_interval - self.config.control_period) > 1e-9:
@@ -153,7 +167,8 @@ class HandoverEnv(gym.Env):
         super().reset(seed=seed)
         rng = self.np_random
         world = self.generator.generate(rng, self.difficulty)
-        rule = self.params.goal_rule if self.params.goal_rule != "mixed" else GOAL_RULES[int(rng.integers(0, len(GOAL_RULES)))]
+        mix = self.params.goal_rule_mix
+        rule = self.params.goal_rule if self.params.goal_rule != "mixed" else mix[int(rng.integers(0, len(mix)))]
         costmap_params = replace(
             self.params.costmap,
             track_unknown_space=bool(rng.random() < self.params.track_unknown_probability),
@@ -222,8 +237,12 @@ class HandoverEnv(gym.Env):
         self.costmap = Costmap(costs, g.resolution, g.origin_x, g.origin_y)
         self.follower.update(s.x, s.y)
         self.waypoints = self.follower.waypoints(self.costmap.contains)
-        blocked = waypoint_blocked(costs, g.resolution, g.origin_x, g.origin_y, self.waypoints, self.params.waypoints.blocked_cost)
-        self.goal = tuple(float(v) for v in self.waypoints[sac_goal(blocked, self.goal_rule)])
+        if self.goal_rule == "visible":
+            index = visible_goal(costs, g.resolution, g.origin_x, g.origin_y, (s.x, s.y), self.waypoints, self.params.waypoints)
+        else:
+            blocked = waypoint_blocked(costs, g.resolution, g.origin_x, g.origin_y, self.waypoints, self.params.waypoints.blocked_cost)
+            index = sac_goal(blocked, self.goal_rule)
+        self.goal = tuple(float(v) for v in self.waypoints[index])
 
     def _observation(self) -> dict[str, np.ndarray]:
         s = self.state
@@ -273,7 +292,7 @@ class HandoverEnv(gym.Env):
         p = self.params
         for i, walker in enumerate(self.world.walkers):
             later = self.walk_clock[i] + dt
-            if p.yield_gap >= 0.0:
+            if p.yield_gap >= 0.0 and not walker.oblivious:
                 old = self._walker_at(i, self.walk_clock[i])
                 new = self._walker_at(i, later)
                 wx, wy = new[0] - old[0], new[1] - old[1]
@@ -388,8 +407,18 @@ class MixedEnv(gym.Env):
         return self.active.step(action)
 
 
+def handover_params(config: EnvConfig, base: HandoverParams | None = None) -> HandoverParams:
+    """``base`` (default HandoverParams()) with the hand-over options an EnvConfig carries: the share of oblivious
+    walkers (``handover_oblivious_fraction``) and the goal rules drawn per episode (``handover_goal_rules``)."""
+    base = base or HandoverParams()
+    people = replace(base.world.people, oblivious_fraction=config.handover_oblivious_fraction)
+    rules = tuple(config.handover_goal_rules)
+    return replace(base, world=replace(base.world, people=people), goal_rule="mixed" if len(rules) > 1 else rules[0], goal_rule_mix=rules)
+
+
 def make_env(config: EnvConfig, difficulty: float = 1.0, params: HandoverParams | None = None) -> gym.Env:
-    """The environment for ``config.scenarios`` ``handover`` or ``mixed``."""
+    """The environment for ``config.scenarios`` ``handover`` or ``mixed``; ``params`` default to handover_params(config)."""
+    params = params or handover_params(config)
     if config.scenarios == "handover":
         return HandoverEnv(config, difficulty, params)
     if config.scenarios == "mixed":

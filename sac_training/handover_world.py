@@ -13,9 +13,10 @@ Layouts (one per episode, drawn by weight):
 
 On top of any layout: unmapped static obstacles on the plan (the map does not know them,
 only the LiDAR sees them), obstacles that appear on the plan ahead of the robot during the
-episode, and people (people.py). The plan is computed on the known map only, with the
-simulator's Dijkstra planner, so it runs through everything the map does not know. Every
-world is solvable among its static obstacles (start and goal connected in the space a disc
+episode, and people (people.py; an oblivious person that stops for good on the plan is
+kept only where the world stays solvable around it). The plan is computed on the known map
+only, with the simulator's Dijkstra planner, so it runs through everything the map does not
+know. Every world is solvable among its static obstacles (start and goal connected in the space a disc
 of ``passage_radius`` fits through); the seed of the episode fixes everything.
 """
 
@@ -346,11 +347,30 @@ class WorldGenerator:
             heading = math.atan2(path[k, 1] - path[0, 1], path[k, 0] - path[0, 0])
             yaw = heading + rng.normal(0.0, 0.3) if rng.random() < 0.8 else rng.uniform(-math.pi, math.pi)
             yaw = math.atan2(math.sin(yaw), math.cos(yaw))
-            walkers = draw_walkers(rng, p.people, path, (float(start[0]), float(start[1])), difficulty, crossing_ok, overtaking_ok)
+            walkers = draw_walkers(
+                rng,
+                p.people,
+                path,
+                (float(start[0]), float(start[1])),
+                difficulty,
+                crossing_ok,
+                overtaking_ok,
+                lambda x, y, radius, true=true, start=start, goal=goal, appearing=appearing: self._standing_allowed(true, appearing, start, goal, x, y, radius),
+            )
             return HandoverWorld(
                 kind, true, known, p.resolution, plan, (float(start[0]), float(start[1]), yaw), (float(goal[0]), float(goal[1])), walkers, appearing, unmapped
             )
         raise RuntimeError(f"no solvable hand-over world in {max_attempts} draws (layout {layout!r})")
+
+    def _standing_allowed(
+        self, true: np.ndarray, appearing: tuple[AppearingObstacle, ...], start: np.ndarray, goal: np.ndarray, x: float, y: float, radius: float
+    ) -> bool:
+        """Whether the world stays solvable with a person standing for good at (x, y) (and the appearing obstacles)."""
+        with_it = true.copy()
+        for obstacle in appearing:
+            self.disc(with_it, obstacle.x, obstacle.y, obstacle.radius)
+        self.disc(with_it, x, y, radius)
+        return self.connected(with_it, tuple(start), tuple(goal))
 
     def _appearing(
         self, rng: np.random.Generator, difficulty: float, true: np.ndarray, path: np.ndarray, cumulative: np.ndarray, start: np.ndarray, goal: np.ndarray

@@ -6,12 +6,20 @@ fixed when the episode is drawn. The generators place walkers relative to the ro
 head-on (walking the path backwards), overtaking (walking it forwards beside the robot,
 faster), crossing (a straight line across the path, timed to meet the robot), each with an
 optional stop and start again.
+
+Walkers keep their distance from the robot (the environment holds them) unless they are
+*oblivious*: those walk their timetable whatever the robot does. Only kinds a careful robot
+can avoid are drawn oblivious: head-on walkers that stop for good on the plan ahead of the
+robot (like the evaluation's pedestrian that walks at the robot and stops on its path), and
+crossing walkers that cross before the robot, at the speed the timing assumes, reaches the
+crossing point; neither comes near the robot's start.
 """
 
 from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,11 +54,13 @@ class Walker:
         radius: disc radius (m).
         legs: the timetable, in time order, each leg starting where the previous one ends.
         kind: how it was placed (``head_on``, ``overtaking``, ``crossing``), for statistics.
+        oblivious: walks its timetable whatever the robot does (never stands still or steps aside for it).
     """
 
     radius: float
     legs: tuple[Leg, ...]
     kind: str = ""
+    oblivious: bool = False
 
     def position(self, t: float) -> tuple[float, float]:
         """Centre (x, y) at time ``t`` (s)."""
@@ -139,6 +149,23 @@ class PeopleParams:
         start_clearance: a walker whose disc would start closer than this (m) to the robot's footprint circle is dropped.
         far_limit: walkers start at most this far (m) beyond the plan's end (head-on) or 2 m more from the crossing
             point (crossing); one that would need to start farther out waits there and leaves later.
+        oblivious_fraction: chance that a head-on or crossing walker is drawn oblivious (never yields to the robot);
+            0 draws nothing extra, so episodes stay exactly those drawn without the option. Overtaking walkers,
+            which come from behind, are never oblivious.
+        oblivious_clearance: an oblivious walker's whole route keeps its centre at least its radius + this (m)
+            from the robot's start (the Jackal's circumscribed radius 0.34 m and a margin), so a robot that stays
+            where it starts is never touched; a draw that comes nearer stays a yielding walker.
+        oblivious_stop_min: nearest stop of an oblivious head-on walker, arc length (m) along the plan.
+        oblivious_stop_max: farthest stop of an oblivious head-on walker (m along the plan; at most the plan's
+            length less goal_margin).
+        oblivious_short_min: an oblivious head-on walker reaches its stop when the robot, at robot_speed_guess,
+            is still at least this much (m of plan) short of it; an oblivious crossing walker crosses when that
+            robot's circle is at least this much short of the walker's band (its radius + the robot's
+            circumscribed radius on either side of its line).
+        oblivious_short_max: at most this much (m) short.
+        oblivious_lateral: an oblivious head-on walker walks and stops up to this far (m) beside the plan.
+        goal_margin: an oblivious head-on walker stops at least its radius + this (m) of plan before the goal.
+        robot_circumscribed: the robot's circumscribed radius (m) for the clearances above.
     """
 
     max_count: int = 3
@@ -155,6 +182,19 @@ class PeopleParams:
     robot_speed_guess: float = 0.4
     start_clearance: float = 0.8
     far_limit: float = 3.0
+    oblivious_fraction: float = 0.0
+    oblivious_clearance: float = 0.5
+    oblivious_stop_min: float = 2.0
+    oblivious_stop_max: float = 6.0
+    oblivious_short_min: float = 0.5
+    oblivious_short_max: float = 2.0
+    oblivious_lateral: float = 0.15
+    goal_margin: float = 0.7
+    robot_circumscribed: float = 0.34
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.oblivious_fraction <= 1.0:
+            raise ValueError(f"oblivious_fraction must be in [0, 1], got {self.oblivious_fraction!r}")
 
 
 def path_point(path: np.ndarray, cumulative: np.ndarray, arc: float) -> tuple[np.ndarray, np.ndarray]:
@@ -185,6 +225,7 @@ def draw_walkers(
     difficulty: float,
     crossing_allowed: bool = True,
     overtaking_allowed: bool = True,
+    standing_allowed: Callable[[float, float, float], bool] | None = None,
 ) -> tuple[Walker, ...]:
     """People for an episode whose robot follows ``path`` (K, 2) from ``robot_xy``.
 
@@ -196,6 +237,8 @@ def draw_walkers(
         difficulty: in [0, 1], scales the count.
         crossing_allowed: crossing walkers walk straight lines that ignore walls; leave them out in walled layouts.
         overtaking_allowed: overtaking walkers pass 0.65-0.9 m beside the path; leave them out where that is inside a wall.
+        standing_allowed: ``standing_allowed(x, y, radius)`` says whether a person standing there for good leaves the
+            world solvable; an oblivious head-on walker whose stop fails it stays a yielding walker (None: any stop).
     """
     path = np.asarray(path, dtype=np.float64)[:, :2]
     seg = np.hypot(*np.diff(path, axis=0).T)
@@ -246,10 +289,95 @@ def draw_walkers(
             end = point + direction * rng.uniform(2.0, 4.0)
             legs = walk_polyline(np.vstack([start, end]), speed, max(0.0, cross_time - lead / speed), pause)
         walker = Walker(radius, legs, kind)
+        if params.oblivious_fraction > 0.0 and kind != "overtaking" and rng.random() < params.oblivious_fraction:
+            if kind == "head_on":
+                candidate = _oblivious_head_on(rng, params, radius, speed, path, cumulative, standing_allowed)
+            else:
+                candidate = _oblivious_crossing(rng, params, radius, speed, point, tangent, direction, cross_arc, end)
+            if candidate is not None and _route_distance(candidate, robot_xy) >= radius + params.oblivious_clearance:
+                walker = candidate
         x0, y0 = walker.position(0.0)
         if math.hypot(x0 - robot_xy[0], y0 - robot_xy[1]) >= radius + params.start_clearance:
             walkers.append(walker)
     return tuple(walkers)
+
+
+def _oblivious_head_on(
+    rng: np.random.Generator,
+    params: PeopleParams,
+    radius: float,
+    speed: float,
+    path: np.ndarray,
+    cumulative: np.ndarray,
+    standing_allowed: Callable[[float, float, float], bool] | None,
+) -> Walker | None:
+    """A walker that walks the plan backwards at the robot and stops for good on it, ahead of the robot; None if
+    the plan is too short or the stop would make the world unsolvable."""
+    total = float(cumulative[-1])
+    upper = min(params.oblivious_stop_max, total - radius - params.goal_margin)
+    if upper < params.oblivious_stop_min:
+        return None
+    stop_arc = rng.uniform(params.oblivious_stop_min, upper)
+    short = rng.uniform(params.oblivious_short_min, params.oblivious_short_max)
+    arrival = max((stop_arc - short) / params.robot_speed_guess, 0.5)
+    start_arc = min(stop_arc + speed * arrival, total + params.far_limit)
+    lateral = rng.uniform(-params.oblivious_lateral, params.oblivious_lateral)
+    route = offset_polyline(_reversed_between(path, cumulative, start_arc, stop_arc), lateral)
+    stop = route[-1]
+    if standing_allowed is not None and not standing_allowed(float(stop[0]), float(stop[1]), radius):
+        return None
+    return Walker(radius, walk_polyline(route, speed, arrival - (start_arc - stop_arc) / speed), "head_on", oblivious=True)
+
+
+def _oblivious_crossing(
+    rng: np.random.Generator,
+    params: PeopleParams,
+    radius: float,
+    speed: float,
+    point: np.ndarray,
+    tangent: np.ndarray,
+    direction: np.ndarray,
+    cross_arc: float,
+    end: np.ndarray,
+) -> Walker | None:
+    """A walker on the crossing line through ``point`` (``cross_arc`` along the plan) that has left the robot's way
+    before the robot, at robot_speed_guess, is within ``oblivious_short_*`` of the walker's band; None if too early."""
+    sin_angle = abs(float(tangent[0] * direction[1] - tangent[1] * direction[0]))
+    band = radius + params.robot_circumscribed
+    enter = cross_arc - band / sin_angle
+    short = rng.uniform(params.oblivious_short_min, params.oblivious_short_max)
+    cross_time = (enter - short) / params.robot_speed_guess - band / (speed * sin_angle)
+    if cross_time < 0.5:
+        return None
+    lead = min(speed * cross_time, params.far_limit + rng.uniform(0.0, 2.0))
+    start = point - direction * lead
+    return Walker(radius, walk_polyline(np.vstack([start, end]), speed, cross_time - lead / speed), "crossing", oblivious=True)
+
+
+def _route_distance(walker: Walker, xy: tuple[float, float]) -> float:
+    """Smallest distance (m) from ``xy`` to the walker's whole route (its legs' segments)."""
+    best = math.inf
+    p = np.asarray(xy, dtype=np.float64)
+    for leg in walker.legs:
+        a = np.array([leg.x, leg.y])
+        ab = np.array([leg.vx, leg.vy]) * leg.duration
+        length_sq = float(ab @ ab)
+        t = min(max(float((p - a) @ ab) / length_sq, 0.0), 1.0) if length_sq > 0 else 0.0
+        best = min(best, float(np.hypot(*(a + t * ab - p))))
+    return best
+
+
+def _reversed_between(path: np.ndarray, cumulative: np.ndarray, from_arc: float, to_arc: float) -> np.ndarray:
+    """The path walked backwards from arc ``from_arc`` (extended straight beyond its end) to arc ``to_arc`` < from_arc."""
+    back = _reversed_path_from(path, cumulative, from_arc)
+    seg = np.hypot(*np.diff(back, axis=0).T)
+    walked = np.concatenate([[0.0], np.cumsum(seg)])
+    length = from_arc - to_arc
+    k = int(np.searchsorted(walked, length, side="right")) - 1
+    k = min(k, len(back) - 2)
+    frac = (length - walked[k]) / seg[k] if seg[k] > 0 else 0.0
+    end = back[k] + frac * (back[k + 1] - back[k])
+    return np.vstack([back[: k + 1], end[None, :]])
 
 
 def _reversed_path_from(path: np.ndarray, cumulative: np.ndarray, start_arc: float) -> np.ndarray:
