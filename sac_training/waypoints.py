@@ -121,8 +121,10 @@ class PlanFollower:
 def sac_goal(blocked: np.ndarray, rule: str) -> int:
     """Index of the SAC goal among waypoints whose blocked flags (bool, in path order) are ``blocked``, under
     ``rule`` ``first_free`` or ``after_blocked`` (``visible`` needs the costmap: :func:`visible_goal`)."""
-    if rule not in GOAL_RULES[:2]:
-        raise ValueError(f"sac_goal takes the rules first_free and after_blocked, not {rule!r} (visible: visible_goal)")
+    if rule not in GOAL_RULES:
+        raise ValueError(f"unknown goal rule {rule!r}; known: {', '.join(GOAL_RULES)}")
+    if rule == "visible":
+        raise ValueError("sac_goal takes the rules first_free and after_blocked; rule visible needs the costmap: visible_goal")
     blocked = np.asarray(blocked, dtype=bool)
     free = np.nonzero(~blocked)[0]
     if len(free) == 0:

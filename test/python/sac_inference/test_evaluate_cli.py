@@ -30,6 +30,19 @@ def test_moving_obstacles_flag_is_reported_and_checked(random_model: Path, capsy
     assert "--moving-obstacles must be >= 0" in capsys.readouterr().err
 
 
+def test_people_and_goal_rule_flags_are_checked(random_model: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["--model", str(random_model), "--episodes", "2", "--seed", "1", "--moving-obstacles", "3", "--moving-oblivious-fraction", "1"]) == 0
+    assert capsys.readouterr().out.strip().splitlines()[-1].startswith("success_rate: ")
+    for flags, message in (
+        (["--handover-oblivious-fraction", "2"], "--handover-oblivious-fraction must be in [0, 1]"),
+        (["--moving-oblivious-fraction", "-1"], "--moving-oblivious-fraction must be in [0, 1]"),
+        (["--handover-goal-rules", "first_free,farthest"], "--handover-goal-rules must be a comma-separated list"),
+    ):
+        with pytest.raises(SystemExit):
+            main(["--model", str(random_model), "--episodes", "2", *flags])
+        assert message in capsys.readouterr().err
+
+
 def test_evaluation_is_reproducible_and_seed_dependent() -> None:
     # A policy that drives straight at full speed: the outcome depends only on the episodes drawn.
     def straight(images, vectors):

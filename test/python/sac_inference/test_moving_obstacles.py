@@ -173,3 +173,62 @@ def test_moving_disc_outside_the_world_leaves_the_costmap_static() -> None:
     env.step(STOP)
     np.testing.assert_array_equal(env._costmap.costs, env.scenario.costs)
     assert env._occupancy.sum() == 0.0
+
+
+OBLIVIOUS = dataclasses.replace(MOVING, scenario=dataclasses.replace(MOVING.scenario, moving_speed_min=0.5, moving_speed_max=1.6, moving_oblivious_fraction=1.0))
+
+
+def test_an_oblivious_disc_never_waits_for_the_robot_while_a_yielding_one_does() -> None:
+    yielding = env_with((MovingDisc(5.4, 6.4, 0.8, 0.0, 0.2),))
+    oblivious = env_with((MovingDisc(5.4, 6.4, 0.8, 0.0, 0.2, oblivious=True),))
+    for step in range(1, 4):
+        _, _, terminated, _, _ = oblivious.step(STOP)
+        assert not terminated
+        np.testing.assert_allclose(oblivious.movers[0, :2], [5.4 + 0.8 * 0.2 * step, 6.4], atol=1e-12)  # never held
+    _, _, terminated, _, info = oblivious.step(STOP)
+    assert terminated and info["collision"]
+    for _ in range(5):
+        _, _, terminated, _, _ = yielding.step(STOP)
+        assert not terminated
+    assert yielding.movers[0, 0] < 5.4 + 0.8 * 1.0 - 0.1  # held short of the robot
+
+
+def test_a_disc_with_a_stop_time_stands_still_from_then_on() -> None:
+    env = env_with((MovingDisc(3.0, 3.0, 1.0, 0.0, 0.2, oblivious=True, stop_time=0.5),))
+    for _ in range(6):
+        env.step(STOP)
+    np.testing.assert_allclose(env.movers[0, :2], [3.5, 3.0], atol=1e-12)
+
+
+def test_oblivious_discs_are_drawn_only_where_a_standing_robot_is_safe_and_the_goal_reachable() -> None:
+    params = OBLIVIOUS.scenario
+    generator = ScenarioGenerator(params)
+    oblivious = stopping = 0
+    for seed in range(150):
+        scenario = generator.generate(np.random.default_rng(seed))
+        sx, sy, _ = scenario.start
+        gx, gy = scenario.goal
+        for m in scenario.movers:
+            if not m.oblivious:
+                assert m.stop_time == math.inf
+                continue
+            oblivious += 1
+            reach = m.radius + params.robot_radius
+            end = min(m.stop_time, 60.0)
+            t = np.linspace(0.0, end, 3001)[:, None]
+            route = np.hstack([m.x + m.vx * t, m.y + m.vy * t])
+            assert np.min(np.hypot(route[:, 0] - sx, route[:, 1] - sy)) >= reach + params.moving_oblivious_clearance - 1e-6
+            if m.stop_time < math.inf:
+                stopping += 1
+                stop = route[-1]
+                assert math.hypot(stop[0] - gx, stop[1] - gy) >= reach + params.moving_oblivious_goal_clearance - 1e-6
+                # the robot, straight along the line at the guessed speed, is still short of it when it stops
+                assert math.hypot(stop[0] - sx, stop[1] - sy) - params.moving_robot_speed_guess * m.stop_time >= reach + params.moving_oblivious_short_min - 1e-6
+    assert oblivious > 20 and stopping > 3
+    without = ScenarioGenerator(MOVING.scenario)
+    assert not any(m.oblivious for seed in range(30) for m in without.generate(np.random.default_rng(seed)).movers)
+
+
+def test_oblivious_fraction_must_be_a_share() -> None:
+    with pytest.raises(ValueError, match="moving_oblivious_fraction must be in"):
+        dataclasses.replace(MOVING.scenario, moving_oblivious_fraction=-0.1)

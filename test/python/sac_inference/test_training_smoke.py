@@ -13,7 +13,7 @@ import pytest
 import torch
 
 from sac_inference.env import EnvConfig
-from sac_inference.export import actor_from_checkpoint, export
+from sac_inference.export import actor_from_checkpoint, env_config_of, export
 from sac_inference.networks import LEGACY_ENCODER_CHANNELS, encoder_channels_of
 from sac_inference.policy import load_policy, sha256_of
 from sac_inference.select_actor import main as select_main
@@ -21,9 +21,11 @@ from sac_inference.select_actor import validate_actor
 from sac_inference.train import (
     SacAgent,
     TrainOptions,
+    options_from_dict,
     parse_channels,
     parse_options,
     random_shift,
+    save_actor,
     target_entropy_at,
     train,
     training_env_config,
@@ -108,6 +110,34 @@ def test_moving_obstacles_option_reaches_the_training_environment() -> None:
     config = training_env_config(TrainOptions(moving_obstacles_max=2), EnvConfig(control_period=0.1))
     assert config.scenario.moving_obstacles_max == 2
     assert config.control_period == 0.1
+
+
+def test_people_and_goal_rule_options_reach_the_environment_and_round_trip_through_a_saved_actor(tmp_path: Path) -> None:
+    default = training_env_config(TrainOptions())
+    assert default.handover_oblivious_fraction == 0.0 and default.scenario.moving_oblivious_fraction == 0.0
+    assert default.handover_goal_rules == ("first_free", "after_blocked") == EnvConfig().handover_goal_rules
+    options, _ = parse_options(
+        ["--scenarios", "mixed", "--handover-oblivious-fraction", "0.4", "--moving-oblivious-fraction", "0.6", "--handover-goal-rules", "visible,first_free"]
+    )
+    config = training_env_config(options)
+    assert config.handover_oblivious_fraction == 0.4 and config.scenario.moving_oblivious_fraction == 0.6
+    assert config.handover_goal_rules == ("visible", "first_free")
+    actor_file = tmp_path / "actor.pt"
+    save_actor(SacAgent(options, config.polar.image_shape), config, actor_file, {})
+    assert env_config_of(actor_file) == config
+    # Runs saved before these options existed get the defaults.
+    saved = dataclasses.asdict(options)
+    for name in ("handover_oblivious_fraction", "moving_oblivious_fraction", "handover_goal_rules"):
+        del saved[name]
+    assert training_env_config(options_from_dict(saved)).handover_goal_rules == ("first_free", "after_blocked")
+    for bad, match in (
+        ({"handover_oblivious_fraction": 1.2}, "handover_oblivious_fraction must be in"),
+        ({"moving_oblivious_fraction": -0.5}, "moving_oblivious_fraction must be in"),
+        ({"handover_goal_rules": "first_free,nearest"}, "handover_goal_rules must be"),
+        ({"handover_goal_rules": ""}, "handover_goal_rules must be"),
+    ):
+        with pytest.raises(ValueError, match=match):
+            TrainOptions(**bad)
 
 
 def test_training_with_moving_obstacles_runs(tmp_path: Path) -> None:

@@ -1,4 +1,5 @@
-"""Training on the hand-over scenarios with the polar-v2 observation: a short real run, resumed, selected and exported."""
+"""Training on the hand-over scenarios with the polar-v2 observation (oblivious people, the visible goal rule among the
+rules drawn): a short real run, resumed, selected and exported with its options."""
 
 from __future__ import annotations
 
@@ -37,6 +38,9 @@ def options(output_dir: Path, total: int) -> TrainOptions:
         moving_obstacles_max=3,
         moving_speed_min=0.5,
         moving_speed_max=1.6,
+        handover_oblivious_fraction=0.5,
+        moving_oblivious_fraction=0.5,
+        handover_goal_rules="after_blocked,visible",
     )
 
 
@@ -51,10 +55,14 @@ def test_mixed_polar_v2_training_runs_resumes_and_exports(tmp_path: Path, capsys
     assert (run / "learning_curve.png").is_file()
     config = env_config_of(run / "final_actor.pt")
     assert config.scenarios == "mixed" and config.polar.version == "polar-v2"
+    assert config.handover_oblivious_fraction == 0.5 and config.scenario.moving_oblivious_fraction == 0.5
+    assert config.handover_goal_rules == ("after_blocked", "visible")
     result = validate_actor(run / "final_actor.pt", 2, seed=1)
     assert result.episodes == 2
     card = export(run / "final_actor.pt", tmp_path / "model.pt", episodes=2, seed=0, training_dir=run, commit="test")
     assert card["observation_version"] == "polar-v2" and card["training_options"]["scenarios"] == "mixed"
+    assert card["training_options"]["handover_goal_rules"] == "after_blocked,visible"
+    assert card["training_options"]["handover_oblivious_fraction"] == 0.5
     policy = load_policy(tmp_path / "model.pt")
     assert policy.commands(np.zeros((1, 4, 48, 30), np.float32), np.zeros((1, 5), np.float32)).shape == (1, 2)
     capsys.readouterr()
