@@ -195,3 +195,11 @@ def test_line_cells_are_bresenham_lines_with_both_ends() -> None:
     assert line_cells(0, 0, 3, 1) == [(0, 0), (1, 0), (2, 1), (3, 1)]
     assert line_cells(2, 2, 2, 2) == [(2, 2)]
     assert line_cells(0, 0, -1, -3) == [(0, 0), (0, -1), (-1, -2), (-1, -3)]
+
+
+def test_the_option_checks_know_the_same_goal_rules() -> None:
+    from sac_inference.env_factory import HANDOVER_GOAL_RULES
+    from sac_training.waypoints import DEFAULT_GOAL_RULE_MIX, GOAL_RULES
+
+    assert HANDOVER_GOAL_RULES == GOAL_RULES
+    assert "visible" not in DEFAULT_GOAL_RULE_MIX
