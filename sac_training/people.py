@@ -158,10 +158,11 @@ class PeopleParams:
         oblivious_stop_min: nearest stop of an oblivious head-on walker, arc length (m) along the plan.
         oblivious_stop_max: farthest stop of an oblivious head-on walker (m along the plan; at most the plan's
             length less goal_margin).
-        oblivious_short_min: an oblivious head-on walker reaches its stop when the robot, at robot_speed_guess,
-            is still at least this much (m of plan) short of it; an oblivious crossing walker crosses when that
-            robot's circle is at least this much short of the walker's band (its radius + the robot's
-            circumscribed radius on either side of its line).
+        oblivious_short_min: an oblivious head-on walker reaches its stop when the robot, driving the plan at
+            robot_speed_guess, is still at least this much (m of plan) short of it; an oblivious crossing walker has
+            left the robot's way (its centre its radius + robot_circumscribed beyond the plan) when that robot is
+            still at least this much short of the walker's band (its radius + robot_circumscribed on either side
+            of its line).
         oblivious_short_max: at most this much (m) short.
         oblivious_lateral: an oblivious head-on walker walks and stops up to this far (m) beside the plan.
         goal_margin: an oblivious head-on walker stops at least its radius + this (m) of plan before the goal.

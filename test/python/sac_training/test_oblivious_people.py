@@ -14,6 +14,7 @@ from sac_inference.env import EnvConfig, SacPlannerEnv
 from sac_inference.evaluation import Purpose, reset_episode
 from sac_inference.observation import goal_in_robot_frame
 from sac_training.avoidability import CarefulRobot, run
+from sac_training.avoidability import main as avoidability_main
 from sac_training.handover_env import HandoverEnv, handover_params
 from sac_training.handover_world import HandoverWorld, WorldGenerator, WorldParams
 from sac_training.people import PeopleParams, Walker, draw_walkers, walk_polyline
@@ -170,6 +171,17 @@ def test_a_careful_robot_is_not_hit_by_oblivious_synthetic_discs() -> None:
     env = SacPlannerEnv(dataclasses.replace(EnvConfig(), scenario=scenario))
     result = run(env, "careful", 30, 11, CarefulRobot())
     assert result.oblivious >= 3 and result.person_collisions == 0 and result.successes > 10
+
+
+def test_the_check_command_prints_the_person_collisions_last(capsys: pytest.CaptureFixture[str]) -> None:
+    assert avoidability_main(["--scenarios", "synthetic", "--robot", "still", "--episodes", "6", "--no-yield"]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert "robot: still episodes: 6" in lines[0] and lines[-1].startswith("person_collisions: ")
+    with pytest.raises(SystemExit):
+        avoidability_main(["--handover-oblivious-fraction", "1.5"])
+    assert "--handover-oblivious-fraction must be in [0, 1]" in capsys.readouterr().err
+    with pytest.raises(ValueError, match="unknown robot"):
+        run(SacPlannerEnv(), "reckless", 1, 0)
 
 
 # -- the default options keep the episodes: trajectories recorded before the oblivious options existed -------------
