@@ -193,6 +193,7 @@ if(CATKIN_ENABLE_TESTING)
     # Costmap2DROS reads; the real one builds its grid from layer plugins.
     add_rostest(test/ros/harness.test)
     add_rostest(test/ros/harness_bad_input.test)
+    add_rostest(test/ros/harness_input_wait.test)
     add_rostest(test/ros/dwa_drives_to_goal.test)
     add_rostest(test/ros/dwa_bad_input.test)
     add_rostest(test/ros/hybrid_switching.test)

@@ -49,6 +49,8 @@
       <param name="base_local_planner" value="hybrid_local_planner/$(arg _plugin)"/>
       <param name="controller_frequency" value="$(arg controller_frequency)"/>
       <param name="plan_topic" value="/nav_sim_bridge/plan"/>
+      <!-- lock-step: a cycle waits for the costmap and tf of its own time, which the bridge sends just before the clock tick -->
+      <param if="$(arg lock_step)" name="input_wait" value="5.0"/>
       <param name="local_costmap/global_frame" value="odom"/>
       <param name="local_costmap/robot_base_frame" value="base_link"/>
       <param name="local_costmap/rolling_window" value="true"/>

@@ -6,6 +6,12 @@ through ROS (:mod:`nav_sim.ros_runs`). They agree when the success rates differ 
 ``success_points`` percentage points and the mean times and distances by at most ``relative``
 (a fraction of the in-process mean). Planner-generic: any nav_sim planner with a move_base
 plugin of the same planner (:data:`nav_sim.ros_runs.PLUGINS`, or one given explicitly).
+
+In lock-step (:func:`lock_step_sides`) the ROS side is the simulator bridge in its lock-step mode
+with local_planner_harness (:mod:`nav_sim.ros_batch`'s runs of ``launch/run_scenario.launch``) and
+the in-process side the controller-only loop with the lockstep timing: the two are then the same
+run step for step, and the check also counts the runs that are identical in outcome, time and
+distance (:func:`identical`).
 """
 
 from __future__ import annotations
@@ -57,11 +63,28 @@ def in_process_run(scenario: str, seed: int, planner: str, executive: str,
     episode.timing = timing
     if time_limit is not None:
         episode.config = dataclasses.replace(episode.config, time_limit=time_limit)
-    m = run_metrics(Simulation(episode).run(make_planner(planner, planner_params or {})))
-    row = {"outcome": m["outcome"], "time": m["time"], "distance": m["distance"], "recoveries": m["recoveries"]}
+    return agreement_row(run_metrics(Simulation(episode).run(make_planner(planner, planner_params or {}))), planner)
+
+
+def agreement_row(metrics: dict[str, Any], planner: str) -> dict[str, Any]:
+    """What the check keeps of a run's metrics (:func:`nav_sim.metrics.run_metrics`): outcome, time,
+    distance, recoveries and, for sac and hybrid, the share of cycles SAC drove."""
+    row = {"outcome": metrics["outcome"], "time": metrics["time"], "distance": metrics["distance"],
+           "recoveries": metrics.get("recoveries", 0)}
     if planner in ("sac", "hybrid"):
-        row["sac_share"] = float(m.get("modes", {}).get("sac", 0.0))
+        row["sac_share"] = float((metrics.get("modes") or {}).get("sac", 0.0))
     return row
+
+
+IDENTICAL_TOLERANCE = 1e-6
+"""Largest difference of time (s) and distance (m) of two runs counted as identical."""
+
+
+def identical(a: dict[str, Any], b: dict[str, Any], tolerance: float = IDENTICAL_TOLERANCE) -> bool:
+    """Whether two runs ended the same way at the same time after the same distance (within ``tolerance``)."""
+    if a.get("outcome") != b.get("outcome") or a.get("outcome") in (None, "error", "failure"):
+        return False
+    return all(abs(float(a[key]) - float(b[key])) <= tolerance for key in ("time", "distance"))
 
 
 def summarize(rows: Sequence[dict[str, Any]]) -> dict[str, float]:
@@ -94,20 +117,29 @@ def compare(in_process: Sequence[dict[str, Any]], ros: Sequence[dict[str, Any]],
         rel[key] = (b[key] - a[key]) / a[key] if a[key] else math.nan
         if not abs(rel[key]) <= criteria.relative:
             reasons.append(f"mean {key} differs by {100 * rel[key]:+.1f} %")
+    same = sum(identical(x, y) for x, y in zip(in_process, ros, strict=False))
     return {"in_process": a, "ros": b, "success_points": d_success, "time_rel": rel["time"],
-            "distance_rel": rel["distance"], "agree": not reasons, "reasons": reasons}
+            "distance_rel": rel["distance"], "agree": not reasons, "reasons": reasons, "identical": same}
 
 
 def check(scenarios: Sequence[str], seeds: Sequence[int], planner: str, ros_run: Callable[[str, int], dict[str, Any]],
           executive: str, planner_params: dict[str, Any] | None = None, criteria: AgreementCriteria = AgreementCriteria(),
           on_run: Callable[[str, str, int, dict[str, Any]], None] | None = None,
-          time_limit: float | None = None, timing: LoopTiming | None = None) -> dict[str, dict[str, Any]]:
-    """Run every scenario x seed both ways; returns scenario -> comparison (with the per-run rows)."""
+          time_limit: float | None = None, timing: LoopTiming | None = None,
+          in_process: Callable[[str, int], dict[str, Any]] | None = None) -> dict[str, dict[str, Any]]:
+    """Run every scenario x seed both ways; returns scenario -> comparison (with the per-run rows).
+
+    ``in_process`` (scenario, seed) -> row replaces :func:`in_process_run` for the in-process side
+    (the lock-step check's, :func:`lock_step_sides`)."""
     out = {}
     for scenario in scenarios:
         rows_in, rows_ros = [], []
         for seed in seeds:
-            row = {**in_process_run(scenario, seed, planner, executive, planner_params, time_limit, timing), "seed": seed}
+            if in_process is not None:
+                row = {**in_process(scenario, seed), "seed": seed}
+            else:
+                row = {**in_process_run(scenario, seed, planner, executive, planner_params, time_limit, timing),
+                       "seed": seed}
             rows_in.append(row)
             if on_run:
                 on_run("in_process", scenario, seed, row)
@@ -147,13 +179,51 @@ def recorded_ros_runs(path: Path) -> Callable[[str, int], dict[str, Any]]:
     return ros_run
 
 
-def agreement_markdown(results: dict[str, dict[str, Any]], ros_label: str, planner: str) -> str:
+def lock_step_sides(planner: str, out: Path, time_limit: float | None = None, wall_limit: float = 900.0,
+                    resume: bool = False) -> tuple[Callable[[str, int], dict[str, Any]], Callable[[str, int], dict[str, Any]]]:
+    """(in_process, ros_run) of the lock-step check, for :func:`check`.
+
+    ``ros_run`` launches ``run_scenario.launch`` with the lock-step bridge and local_planner_harness
+    (:func:`nav_sim.ros_batch.ros_run_metrics`; bags in ``out/bags``, logs in ``out/logs``; ``resume``
+    reuses a bag there that holds a whole run) and ``in_process`` makes the same run in-process
+    (:func:`nav_sim.ros_batch.in_process_result`: the controller executive, ``LoopTiming.ideal()``).
+
+    Raises:
+        ValueError: a planner without a lock-step ROS run (:data:`nav_sim.ros_batch.ROS_PLANNERS`),
+            or a negative time limit.
+    """
+    from nav_sim.ros_batch import ROS_PLANNERS, RosScenarioRun, in_process_result, ros_run_metrics
+
+    if planner not in ROS_PLANNERS:
+        raise ValueError(f"the lock-step check runs the planners {ROS_PLANNERS}, got {planner!r}")
+    limit = float(time_limit or 0.0)
+
+    def run_of(scenario: str, seed: int) -> RosScenarioRun:
+        return RosScenarioRun(scenario, planner, seed, "harness", lock_step=True, time_limit=limit)
+
+    def in_process(scenario: str, seed: int) -> dict[str, Any]:
+        return agreement_row(run_metrics(in_process_result(run_of(scenario, seed))), planner)
+
+    def ros_run(scenario: str, seed: int) -> dict[str, Any]:
+        m = ros_run_metrics(run_of(scenario, seed), out, wall_limit, resume)
+        if m["outcome"] == "failure":
+            return {"outcome": "error", "detail": m.get("message", ""), "bag": m["bag"]}
+        return {**agreement_row(m, planner), "bag": m["bag"]}
+
+    return in_process, ros_run
+
+
+def agreement_markdown(results: dict[str, dict[str, Any]], ros_label: str, planner: str,
+                       with_identical: bool = False) -> str:
     """The agreement table: per scenario, both sides' success, collisions, timeouts, mean time and distance
-    (and the mean share of cycles SAC drove, for sac and hybrid)."""
+    (and the mean share of cycles SAC drove, for sac and hybrid; with ``with_identical`` the runs
+    identical in outcome, time and distance)."""
     with_sac = any(not math.isnan(r[side]["sac_pct"]) for r in results.values() for side in ("in_process", "ros"))
     head = (f"| {planner} | runs | success in-process / {ros_label} | collision | timeout | aborted | "
-            f"time (s) in-process / {ros_label} | distance (m) |{' SAC drove |' if with_sac else ''} agree |")
-    lines = [head, "|---|---:|---:|---:|---:|---:|---:|---:|" + ("---:|" if with_sac else "") + "---|"]
+            f"time (s) in-process / {ros_label} | distance (m) |{' SAC drove |' if with_sac else ''}"
+            f"{' identical |' if with_identical else ''} agree |")
+    lines = [head, "|---|---:|---:|---:|---:|---:|---:|---:|" + ("---:|" if with_sac else "")
+             + ("---:|" if with_identical else "") + "---|"]
 
     def pct(x: float) -> str:
         return "n/a" if math.isnan(x) else f"{x:.0f} %"
@@ -167,6 +237,7 @@ def agreement_markdown(results: dict[str, dict[str, Any]], ros_label: str, plann
             f"| {pct(a['aborted_pct'])} / {pct(b['aborted_pct'])} "
             f"| {a['time']:.2f} / {b['time']:.2f} ({100 * r['time_rel']:+.1f} %) "
             f"| {a['distance']:.2f} / {b['distance']:.2f} ({100 * r['distance_rel']:+.1f} %) "
-            + (f"| {pct(a['sac_pct'])} / {pct(b['sac_pct'])} " if with_sac else "") + f"| {verdict} |"
+            + (f"| {pct(a['sac_pct'])} / {pct(b['sac_pct'])} " if with_sac else "")
+            + (f"| {r.get('identical', 0)} of {int(a['runs'])} " if with_identical else "") + f"| {verdict} |"
         )
     return "\n".join(lines)

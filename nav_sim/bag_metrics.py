@@ -9,7 +9,10 @@ recording of the ROS bridge) and for a real robot's. Topic names are configurabl
 What each metric comes from:
 
 * the run starts at the first plan message (else the first odometry message) and ends at the
-  outcome message when the bag has one (``success``, ``collision ...``, ``timeout``); without it,
+  outcome message when the bag has one (``success``, ``collision ...``, ``timeout``), at the
+  time the simulator bridge's result message reports when the bag also has that (the outcome
+  message, unstamped, carries its receipt time, which a recorder whose clock lagged makes a
+  physics step late); without an outcome message,
   at the first odometry sample within ``goal_radius`` of the goal (success), or the first
   sample where the footprint touches an obstacle (collision), else at the last odometry sample
   (timeout: the goal was not reached);
@@ -71,6 +74,7 @@ DEFAULT_TOPICS = {
     "map": "/map",
     "goal": "/move_base_simple/goal",
     "outcome": "/nav_sim_bridge/outcome",
+    "result": "/nav_sim_bridge/result",
 }
 
 
@@ -151,6 +155,18 @@ def read_bag(path: str | Path, options: BagOptions) -> dict[str, list[_Stamped]]
         items.sort(key=lambda s: s.t)
     out["_present"] = present  # type: ignore[assignment]
     return out
+
+
+def _reported_end(items: list[_Stamped]) -> float | None:
+    """The end (scenario time, s) in the first bridge result message (JSON with a finite "time"), or None."""
+    for item in items:
+        try:
+            end = float(json.loads(str(getattr(item.msg, "data", "")))["time"])
+        except (ValueError, KeyError, TypeError):
+            continue
+        if math.isfinite(end) and end >= 0:
+            return end
+    return None
 
 
 class _Transforms:
@@ -312,6 +328,9 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
         text = str(getattr(o.msg, "data", ""))
         outcome = "collision" if text.startswith("collision") else text.split()[0] if text else "timeout"
         end = o.t - start
+        reported = _reported_end(data.get("result", []))
+        if reported is not None:
+            end = reported
     clear = _clearances(states, footprint, checker, scans, options.clearance_cap)
     if end is None:
         reached = np.flatnonzero(np.hypot(states[:, 1] - goal[0], states[:, 2] - goal[1]) <= options.goal_radius) if goal else []

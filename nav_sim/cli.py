@@ -297,6 +297,8 @@ def cmd_agree(args: argparse.Namespace) -> int:
     from nav_sim.loop_timing import LoopTiming
     from nav_sim.ros_runs import PLUGINS, RosRunConfig, run_ros
 
+    if args.lock_step:
+        return _agree_lock_step(args)
     params = _parse_params(args.planner_param)
     _check_planners([args.planner], params)
     plugin = args.plugin or PLUGINS.get(args.planner)
@@ -333,6 +335,60 @@ def cmd_agree(args: argparse.Namespace) -> int:
     (out / "agreement.json").write_text(json.dumps(results, indent=1, default=float))
     print(table)
     return 0 if all(r["agree"] for r in results.values()) else 1
+
+def _agree_lock_step(args: argparse.Namespace) -> int:
+    """``agree --lock-step``: the lock-step bridge + local_planner_harness against the in-process
+    controller loop with the lockstep timing; the table also counts the identical runs."""
+    import math
+    import signal
+    import subprocess
+
+    from nav_sim.agreement import AgreementCriteria, agreement_markdown, check, identical, lock_step_sides
+    from nav_sim.ros_batch import ROS_PLANNERS
+
+    refused = [name for name, given in (("--ros move_base", args.ros != "harness"), ("--plugin", args.plugin),
+                                        ("--planner-param", args.planner_param), ("--ros-results", args.ros_results),
+                                        ("--timing", args.timing != "measured")) if given]
+    if refused:
+        raise SystemExit(f"error: --lock-step runs the harness with the scenario's planner setup and the lockstep "
+                         f"timing; it takes no {', '.join(refused)}")
+    if args.planner not in ROS_PLANNERS:
+        raise SystemExit(f"error: --lock-step runs the planners {', '.join(ROS_PLANNERS)}, got '{args.planner}'")
+    if args.time_limit is not None and not (math.isfinite(args.time_limit) and args.time_limit > 0):
+        raise SystemExit(f"error: --time-limit must be > 0, got {args.time_limit}")
+    found = subprocess.run(["rospack", "find", "hybrid_local_planner"], capture_output=True, text=True, check=False)
+    if found.returncode != 0:
+        raise SystemExit("error: ROS cannot find the package hybrid_local_planner; source tools/env.sh first")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    in_process, ros_run = lock_step_sides(args.planner, out, args.time_limit, args.run_timeout, args.resume)
+
+    def stop(signum: int, _frame: Any) -> None:
+        raise SystemExit(f"stopped by signal {signum}")  # unwinds the run, which stops its processes
+
+    signal.signal(signal.SIGTERM, stop)
+    seeds = list(range(args.seed_offset, args.seed_offset + args.seeds))
+    pending: dict[tuple[str, int], dict[str, Any]] = {}
+
+    def show(side: str, scenario: str, seed: int, row: dict[str, Any]) -> None:
+        if side == "in_process":
+            pending[(scenario, seed)] = row
+        elif not args.quiet:
+            a = pending.pop((scenario, seed), {})
+            same = "identical" if identical(a, row) else "DIFFERENT"
+            print(f"{scenario} {args.planner} seed {seed}: in-process {a.get('outcome')} t={a.get('time', math.nan):.2f} "
+                  f"d={a.get('distance', math.nan):.3f} / ROS {row.get('outcome')} t={row.get('time', math.nan):.2f} "
+                  f"d={row.get('distance', math.nan):.3f}: {same} {row.get('detail', '')}", flush=True)
+
+    criteria = AgreementCriteria(args.success_points, args.relative)
+    results = check(args.scenario, seeds, args.planner, ros_run, "controller", None, criteria, show,
+                    args.time_limit, None, in_process=in_process)
+    table = agreement_markdown(results, "harness lock-step", args.planner, with_identical=True)
+    (out / "agreement.md").write_text(table + "\n")
+    (out / "agreement.json").write_text(json.dumps(results, indent=1, default=float))
+    print(table)
+    return 0 if all(r["agree"] for r in results.values()) else 1
+
 
 def cmd_export_bag(args: argparse.Namespace) -> int:
     """Run one scenario, planner and seed and write it as a ROS 1 bag (nav_sim.bag_export)."""
@@ -458,6 +514,13 @@ def build_parser() -> argparse.ArgumentParser:
                        help="in-process loop timing: the ROS path's measured one (default) or the lockstep loop")
     agree.add_argument("--ros-results", default="",
                        help="take the ROS side from an earlier agreement.json instead of running ROS")
+    agree.add_argument("--lock-step", action="store_true",
+                       help="the bridge in lock-step with the harness (run_scenario.launch; planners dwa, sac, hybrid) "
+                            "against the in-process controller loop with the lockstep timing; also counts identical runs")
+    agree.add_argument("--run-timeout", type=float, default=900.0,
+                       help="--lock-step: wall seconds one ROS run may take (default 900)")
+    agree.add_argument("--resume", action="store_true",
+                       help="--lock-step: reuse the bags in OUT/bags of an earlier check that hold a whole run")
     agree.add_argument("--success-points", type=float, default=10.0, help="allowed success difference (points)")
     agree.add_argument("--relative", type=float, default=0.10, help="allowed mean time/distance difference")
     agree.add_argument("--out", required=True)

@@ -267,6 +267,15 @@ def _one_run(run: RosScenarioRun, out: Path, wall_limit: float, in_process: bool
     return _Done(result, m, warnings, comparison)
 
 
+def ros_run_metrics(run: RosScenarioRun, out: Path, wall_limit: float, resume: bool = False) -> dict[str, Any]:
+    """One run through ROS (bag in ``out/bags``, logs in ``out/logs``; ``resume``: an earlier bag there
+    that holds the whole run is read instead) measured from its bag: :func:`nav_sim.metrics.run_metrics`'s
+    row with ``bag`` and ``wall_s``; outcome ``failure`` with the reason in ``message`` when the run
+    did not end or its bag cannot be read."""
+    done = _one_run(run, out, wall_limit, in_process=False, resume=resume)
+    return {**done.row, "message": done.result.message, "warnings": list(done.warnings)}
+
+
 def _write_tables(done: Sequence[_Done], out: Path, in_process: bool,
                   extra: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Path]]:
     """The summary files (and comparison.md / .csv) of the runs done so far, in the batch's order."""

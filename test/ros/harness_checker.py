@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import sys
+import time
 import unittest
 
 import rospy
@@ -106,6 +107,63 @@ class BadInput(unittest.TestCase):
         self.assert_stopped_with("no current costmap")
 
 
+class InputWait(unittest.TestCase):
+    """With ~input_wait on a stepped clock, a cycle runs on the grid of its own time, even when that grid
+    arrives after the clock tick (the lock-step bridge publishes it just before the tick)."""
+
+    PERIOD = 0.2
+
+    def setUp(self) -> None:
+        from rosgraph_msgs.msg import Clock
+
+        self.h = fx.HarnessFixture()
+        self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=1, latch=True)
+        self.clock_type = Clock
+        self.t = 1.0
+        self.tick()
+        self.h.publish_tf()
+
+    def tick(self) -> None:
+        self.clock_pub.publish(self.clock_type(clock=rospy.Time.from_sec(self.t)))
+
+    def grid(self, cost: int):
+        grid = fx.raw_cost_grid()
+        grid.header.stamp = rospy.Time.from_sec(self.t)
+        mx, my = fx.robot_cell()
+        grid.data[my * fx.GRID_SIZE + mx] = cost
+        return grid
+
+    def commands(self) -> int:
+        with self.h.lock:
+            return len(self.h.cmds)
+
+    def test_a_cycle_waits_for_the_grid_stamped_at_its_time(self) -> None:
+        self.h.plan_pub.publish(fx.plan(poses=5))
+        running = False
+        for _ in range(100):  # periods with the grid sent before the tick, until the plugin drives
+            self.t += self.PERIOD
+            self.h.grid_pub.publish(self.grid(fx.ROBOT_CELL_COST))
+            time.sleep(0.05)
+            self.tick()
+            time.sleep(0.3)
+            cmd = self.h.latest_cmd()
+            if self.h.current_state() == "running" and cmd is not None and cmd.linear.y == fx.ROBOT_CELL_COST:
+                running = True
+                break
+        self.assertTrue(running, f"the harness never ran the plugin; state {self.h.current_state()!r}")
+        # The next period's tick comes first, its grid (another cost under the robot) 0.5 s later.
+        before = self.commands()
+        self.t += self.PERIOD
+        self.tick()
+        time.sleep(0.5)
+        late = fx.ROBOT_CELL_COST + 1
+        self.h.grid_pub.publish(self.grid(late))
+        self.assertTrue(self.h.wait_for(lambda: self.commands() > before, 5.0), "no command for the period")
+        with self.h.lock:
+            first = self.h.cmds[before][1]
+        self.assertEqual(first.linear.y, float(late), "the cycle ran on the grid of the period before")
+
+
 class UnknownPlugin(unittest.TestCase):
     """An unknown plugin name is reported and the robot is held still."""
 
@@ -121,5 +179,5 @@ class UnknownPlugin(unittest.TestCase):
 if __name__ == "__main__":
     rospy.init_node("harness_checker")
     mode = rospy.get_param("~mode", "nominal")
-    cases = {"nominal": NominalCycle, "bad_input": BadInput, "unknown_plugin": UnknownPlugin}
+    cases = {"nominal": NominalCycle, "bad_input": BadInput, "unknown_plugin": UnknownPlugin, "input_wait": InputWait}
     rostest.rosrun("hybrid_local_planner", f"harness_{mode}", cases[mode])

@@ -91,6 +91,10 @@ void Costmap2DROS::resetLayers()
   grid->setDefaultValue(NO_INFORMATION);
   grid->resetMap(0, 0, grid->getSizeInCellsX(), grid->getSizeInCellsY());
   received_ = false;
+  {
+    std::lock_guard<std::mutex> status_lock(status_mutex_);
+    last_grid_stamp_ = ros::Time();
+  }
   layered_costmap_->setCurrent(false);
 }
 
@@ -108,6 +112,12 @@ std::string Costmap2DROS::getLastRejection() const
 {
   std::lock_guard<std::mutex> lock(status_mutex_);
   return last_rejection_;
+}
+
+ros::Time Costmap2DROS::getLastGridStamp() const
+{
+  std::lock_guard<std::mutex> lock(status_mutex_);
+  return last_grid_stamp_;
 }
 
 void Costmap2DROS::costmapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg)
@@ -150,6 +160,7 @@ void Costmap2DROS::costmapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg)
   {
     std::lock_guard<std::mutex> lock(status_mutex_);
     last_update_ = ros::Time::now();
+    last_grid_stamp_ = msg->header.stamp;
     last_rejection_.clear();
   }
   received_ = true;

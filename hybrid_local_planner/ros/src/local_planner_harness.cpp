@@ -27,6 +27,8 @@ std::string LocalPlannerHarness::usage()
        << "  base_local_planner (string, default " << kDefaultPlanner << "): pluginlib name of the plugin\n"
        << "  controller_frequency (double, default " << kDefaultControllerFrequency << " Hz): control loop rate\n"
        << "  plan_topic (string, default plan): nav_msgs/Path topic of the global plan\n"
+       << "  input_wait (double, default 0 s): wall seconds a cycle waits for its own time's robot transform\n"
+       << "    and costmap grid (for a simulator that steps its clock after each command; 0: no wait)\n"
        << "  local_costmap/...: parameters of the local costmap\n"
        << "  <plugin name>/...: the plugin's own parameters\n\n"
        << "topics: publishes cmd_vel (geometry_msgs/Twist) and ~state (std_msgs/String)\n";
@@ -37,6 +39,7 @@ LocalPlannerHarness::LocalPlannerHarness(tf2_ros::Buffer& tf)
   : tf_(tf)
   , private_nh_("~")
   , controller_frequency_(kDefaultControllerFrequency)
+  , input_wait_(0.0)
   , plan_pending_(false)
   , has_active_plan_(false)
   , goal_reached_(false)
@@ -49,6 +52,13 @@ LocalPlannerHarness::LocalPlannerHarness(tf2_ros::Buffer& tf)
              kDefaultControllerFrequency);
     controller_frequency_ = kDefaultControllerFrequency;
     private_nh_.setParam("controller_frequency", controller_frequency_);
+  }
+  private_nh_.param("input_wait", input_wait_, 0.0);
+  if (!std::isfinite(input_wait_) || input_wait_ < 0.0)
+  {
+    ROS_WARN("input_wait must be >= 0 s (got %f); not waiting", input_wait_);
+    input_wait_ = 0.0;
+    private_nh_.setParam("input_wait", input_wait_);
   }
   std::string plan_topic;
   private_nh_.param("plan_topic", plan_topic, std::string("plan"));
@@ -200,10 +210,39 @@ geometry_msgs::Twist LocalPlannerHarness::fail(const std::string& reason)
   return finishCycle(geometry_msgs::Twist(), "error: " + reason);
 }
 
+std::string LocalPlannerHarness::awaitCycleInputs(const ros::Time& now) const
+{
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(input_wait_);
+  while (true)
+  {
+    std::string missing;
+#ifdef HYBRID_LOCAL_PLANNER_COMPAT_NAV_CORE
+    // Before the first grid there is nothing to wait for: the cycle reports the missing costmap.
+    const ros::Time grid = costmap_ros_->getLastGridStamp();
+    if (!grid.isZero() && grid < now)
+      missing = "a grid stamped at the cycle's time on " + costmap_ros_->getCostmapTopic();
+#endif
+    if (missing.empty() && !tf_.canTransform(costmap_ros_->getGlobalFrameID(), costmap_ros_->getBaseFrameID(), now))
+      missing = "the transform " + costmap_ros_->getGlobalFrameID() + " -> " + costmap_ros_->getBaseFrameID() +
+                " at the cycle's time";
+    if (missing.empty() || ros::WallTime::now() >= deadline || !ros::ok())
+      return missing;
+    ros::WallDuration(0.001).sleep();
+  }
+}
+
 geometry_msgs::Twist LocalPlannerHarness::controlCycle()
 {
   if (!planner_)
     return fail(load_error_);
+  if (input_wait_ > 0.0)
+  {
+    const ros::Time now = ros::Time::now();
+    const std::string missing = awaitCycleInputs(now);
+    if (!missing.empty())
+      ROS_WARN_THROTTLE(kErrorThrottle, "cycle at t=%.3f s: no %s after waiting %.1f s (input_wait); running on "
+                        "the newest inputs", now.toSec(), missing.c_str(), input_wait_);
+  }
   if (!costmap_ros_->isCurrent())
   {
 #ifdef HYBRID_LOCAL_PLANNER_COMPAT_NAV_CORE

@@ -160,3 +160,50 @@ def test_sac_through_the_harness_runs_with_the_service_and_agrees_on_c4(tmp_path
     assert ros["sac_status"].get("ok", 0) >= 0.9 * ros["cycles"], ros  # the service answered (nothing late or missing)
     assert ros["fallbacks"] == 0 and ros["sac_share"] > 0.5, ros
     assert r["agree"], r["reasons"]
+
+
+def test_identical_runs_need_the_same_outcome_time_and_distance_and_are_counted():
+    from nav_sim.agreement import identical
+
+    a = {"outcome": "success", "time": 18.72, "distance": 8.698}
+    assert identical(a, dict(a)) and identical(a, {**a, "time": 18.72 + 5e-7})
+    assert not identical(a, {**a, "time": 18.74}) and not identical(a, {**a, "distance": 8.7})
+    assert not identical(a, {**a, "outcome": "timeout"})
+    assert not identical({"outcome": "error"}, {"outcome": "error"})
+    result = compare([a, {**a, "outcome": "collision"}], [dict(a), {**a, "outcome": "timeout"}])
+    assert result["identical"] == 1
+    table = agreement_markdown({"C4": result}, "harness lock-step", "dwa", with_identical=True)
+    assert "identical |" in table and "| 1 of 2 |" in table
+    assert "identical" not in agreement_markdown({"C4": result}, "harness", "dwa")
+
+
+def test_lock_step_refuses_what_it_cannot_honour():
+    from nav_sim.cli import main
+
+    with pytest.raises(SystemExit, match="takes no --plugin"):
+        main(["agree", "--lock-step", "--scenario", "C4", "--plugin", "x/Y", "--out", "unused"])
+    with pytest.raises(SystemExit, match="takes no --ros move_base"):
+        main(["agree", "--lock-step", "--ros", "move_base", "--scenario", "C4", "--out", "unused"])
+    with pytest.raises(SystemExit, match="runs the planners dwa, sac, hybrid"):
+        main(["agree", "--lock-step", "--scenario", "C4", "--planner", "pure_pursuit", "--out", "unused"])
+
+
+@pytest.mark.parametrize("planner", ["dwa", "sac"])
+def test_lock_step_harness_runs_are_the_in_process_runs_on_c4(tmp_path, planner):
+    """The lock-step bridge + local_planner_harness (+ the SACPlanner service for sac) against the in-process
+    controller loop with the lockstep timing: the same run, so the same outcome, time and distance."""
+    import json
+
+    from nav_sim.cli import main
+
+    out = tmp_path / planner
+    status = main(["agree", "--ros", "harness", "--lock-step", "--scenario", "C4", "--planner", planner,
+                   "--seeds", "1", "--out", str(out), "--quiet"])
+    r = json.loads((out / "agreement.json").read_text())["C4"]
+    ros, local = r["runs_ros"][0], r["runs_in_process"][0]
+    assert ros["outcome"] != "error", ros
+    assert ros["outcome"] == local["outcome"], (local, ros)
+    assert ros["time"] == pytest.approx(local["time"], abs=1e-6), (local, ros)
+    assert ros["distance"] == pytest.approx(local["distance"], abs=1e-6), (local, ros)
+    assert r["identical"] == 1 and r["agree"] and status == 0
+    assert "| 1 of 1 |" in (out / "agreement.md").read_text()

@@ -140,3 +140,27 @@ def test_commands_recorded_at_the_time_of_the_one_before_count_once(tmp_path):
     assert len(run.result.trace.cycles) == cycles - 1
     assert any("/cmd_vel: 1 commands recorded at the same time as the one before" in w for w in run.warnings), run.warnings
     assert run_metrics(run.result)["time"] == pytest.approx(result.time)
+
+
+def test_the_end_is_the_bridges_reported_time_when_the_outcome_was_recorded_late(recorded, tmp_path):
+    """The outcome message has no stamp: a recorder whose clock ran a physics step ahead records it late.
+    The bridge's ~result (JSON) carries the end itself, and it is what the run's time is taken from."""
+    from types import SimpleNamespace
+
+    from nav_sim.bag_metrics import _Stamped, analyse, read_bag
+
+    result, sim = recorded["c4_collision"]
+    assert result.outcome == "collision"
+    options = BagOptions()
+    data = read_bag(write_run_bag(result, sim, tmp_path / "late_outcome.bag"), options)
+    data["outcome"][0].t += 0.02
+    late = run_metrics(analyse(data, options).result)
+    assert late["time"] == pytest.approx(result.time + 0.02, abs=1e-6)  # without ~result: one step late
+    report = json.dumps({"outcome": "collision", "time": round(result.time, 4), "distance": 4.0})
+    data["result"] = [_Stamped(data["outcome"][0].t, SimpleNamespace(data=report))]
+    run = analyse(data, options)
+    assert run.result.outcome == "collision"
+    assert run_metrics(run.result)["time"] == pytest.approx(result.time, abs=1e-6)
+    assert run_metrics(run.result)["distance"] == pytest.approx(run_metrics(result)["distance"], rel=1e-12)
+    data["result"] = [_Stamped(data["outcome"][0].t, SimpleNamespace(data="not json"))]
+    assert run_metrics(analyse(data, options).result)["time"] == pytest.approx(result.time + 0.02, abs=1e-6)

@@ -126,6 +126,8 @@ public:
   }
   /** @brief Why the last incoming grid was refused ("" if none was). */
   std::string getLastRejection() const;
+  /** @brief Header stamp of the last grid taken (zero before the first); set once the grid is copied in. */
+  ros::Time getLastGridStamp() const;
 
 private:
   void costmapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
@@ -145,6 +147,7 @@ private:
   std::atomic<bool> paused_;
   std::atomic<bool> received_;
   ros::Time last_update_;
+  ros::Time last_grid_stamp_;
   mutable std::mutex status_mutex_;
   std::string last_rejection_;
 };

@@ -10,6 +10,11 @@
  * - base_local_planner (string, "hybrid_local_planner/DWAPlannerROS"): pluginlib lookup name.
  * - controller_frequency (double, 20.0 Hz): control loop rate; also read by the plugin.
  * - plan_topic (string, "plan"): nav_msgs/Path topic with the global plan (node namespace).
+ * - input_wait (double, 0.0 s): wall seconds a cycle waits for the inputs of its own time before
+ *   it runs: the robot's transform at the cycle's time and, with the bundled costmap, a grid
+ *   stamped at or after it (once grids arrive). For a simulator that advances its clock only
+ *   after each cycle's command (nav_sim's lock-step bridge), where a grid published before the
+ *   clock tick can still be on its way when the cycle starts. 0: no wait (move_base's behaviour).
  * - local_costmap/...: parameters of the local Costmap2DROS.
  * - <plugin name>/...: the plugin's own parameters.
  *
@@ -71,6 +76,8 @@ private:
   std::string takePendingPlan();
   geometry_msgs::Twist finishCycle(const geometry_msgs::Twist& cmd, const std::string& state);
   geometry_msgs::Twist fail(const std::string& reason);
+  /** Wait up to input_wait_ wall seconds for the inputs of the cycle at `now`; "" or what is still missing. */
+  std::string awaitCycleInputs(const ros::Time& now) const;
 
   tf2_ros::Buffer& tf_;
   ros::NodeHandle nh_;
@@ -79,6 +86,7 @@ private:
   ros::Publisher state_pub_;
   ros::Subscriber plan_sub_;
   double controller_frequency_;
+  double input_wait_;
   std::string planner_name_;
   std::string load_error_;
   std::unique_ptr<costmap_2d::Costmap2DROS> costmap_ros_;
