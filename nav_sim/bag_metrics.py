@@ -323,6 +323,7 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
 
     # Outcome and end.
     outcome, end = None, None
+    end_tolerance = 1e-9  # how far a sample may lie past `end` and still belong to the run
     if data.get("outcome"):
         o = data["outcome"][0]
         text = str(getattr(o.msg, "data", ""))
@@ -330,7 +331,8 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
         end = o.t - start
         reported = _reported_end(data.get("result", []))
         if reported is not None:
-            end = reported
+            # The report is rounded to 0.1 ms: the samples of the end instant are kept within that.
+            end, end_tolerance = reported, 1e-4
     clear = _clearances(states, footprint, checker, scans, options.clearance_cap)
     if end is None:
         reached = np.flatnonzero(np.hypot(states[:, 1] - goal[0], states[:, 2] - goal[1]) <= options.goal_radius) if goal else []
@@ -349,7 +351,7 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
             f"{topics['outcome']}: no outcome message; outcome '{outcome}' at t={end:.3f} s inferred from the odometry "
             + ("and the obstacles" if (scans or checker) else "only")
         )
-    keep = states[:, 0] <= end + 1e-9
+    keep = states[:, 0] <= end + end_tolerance
     states, clear = states[keep], clear[keep]
     if outcome != "collision" and len(clear) and clear.min() <= 0.0:
         k = int(np.argmax(clear <= 0.0))
@@ -366,7 +368,7 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
     cmd = []
     repeated: list[float] = []
     for c in data.get("cmd_vel", []):
-        if -1e-9 <= c.t - start < end - 1e-9:
+        if -1e-9 <= c.t - start < end - end_tolerance:
             if cmd and c.t <= cmd[-1].t + 1e-9:
                 repeated.append(c.t - start)  # an unstamped message recorded at the previous one's time
                 continue
@@ -395,12 +397,12 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
             modes.append(names[k] if k >= 0 else "unknown")
     elif not mode_items:
         warnings.append(f"{topics['mode']}: no mode messages; mode shares are unknown")
-    front = np.array([(t, f) for t, f in scans.fronts if t <= end + 1e-9], dtype=np.float64).reshape(-1, 2)
+    front = np.array([(t, f) for t, f in scans.fronts if t <= end + end_tolerance], dtype=np.float64).reshape(-1, 2)
     # With a map, the returns off it (people, unexpected obstacles) are drawn as the grey tracks.
     seen = [np.zeros((0, 4))]
     if checker is not None and scans:
         for j, (t, pts) in enumerate(zip(scans.times, scans.off_map, strict=True)):
-            if t <= end + 1e-9 and len(pts):
+            if t <= end + end_tolerance and len(pts):
                 seen.append(np.column_stack([np.full(len(pts), t), np.full(len(pts), float(j)), pts]))
     trace = RunTrace(
         states=states, cycles=cycles_arr, modes=modes, compute_ms=np.full(len(cycles_arr), math.nan),

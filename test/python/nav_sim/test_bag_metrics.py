@@ -142,25 +142,28 @@ def test_commands_recorded_at_the_time_of_the_one_before_count_once(tmp_path):
     assert run_metrics(run.result)["time"] == pytest.approx(result.time)
 
 
-def test_the_end_is_the_bridges_reported_time_when_the_outcome_was_recorded_late(recorded, tmp_path):
+@pytest.mark.parametrize("name", ["c4_collision", "c1_success"])
+def test_the_end_is_the_bridges_reported_time_when_the_outcome_was_recorded_late(name, recorded, tmp_path):
     """The outcome message has no stamp: a recorder whose clock ran a physics step ahead records it late.
-    The bridge's ~result (JSON) carries the end itself, and it is what the run's time is taken from."""
+    The bridge's ~result (JSON, time rounded to 0.1 ms) carries the end itself, and the run's time and
+    distance are taken up to it."""
     from types import SimpleNamespace
 
     from nav_sim.bag_metrics import _Stamped, analyse, read_bag
 
-    result, sim = recorded["c4_collision"]
-    assert result.outcome == "collision"
+    result, sim = recorded[name]
     options = BagOptions()
     data = read_bag(write_run_bag(result, sim, tmp_path / "late_outcome.bag"), options)
     data["outcome"][0].t += 0.02
     late = run_metrics(analyse(data, options).result)
     assert late["time"] == pytest.approx(result.time + 0.02, abs=1e-6)  # without ~result: one step late
-    report = json.dumps({"outcome": "collision", "time": round(result.time, 4), "distance": 4.0})
+    report = json.dumps({"outcome": result.outcome, "time": round(result.time, 4), "distance": 4.0})
     data["result"] = [_Stamped(data["outcome"][0].t, SimpleNamespace(data=report))]
     run = analyse(data, options)
-    assert run.result.outcome == "collision"
-    assert run_metrics(run.result)["time"] == pytest.approx(result.time, abs=1e-6)
-    assert run_metrics(run.result)["distance"] == pytest.approx(run_metrics(result)["distance"], rel=1e-12)
+    ours, theirs = run_metrics(result), run_metrics(run.result)
+    assert run.result.outcome == result.outcome
+    assert theirs["time"] == pytest.approx(ours["time"], abs=1e-6)
+    assert theirs["distance"] == pytest.approx(ours["distance"], rel=1e-12)
+    assert len(run.result.trace.cycles) == len(result.trace.cycles)
     data["result"] = [_Stamped(data["outcome"][0].t, SimpleNamespace(data="not json"))]
     assert run_metrics(analyse(data, options).result)["time"] == pytest.approx(result.time + 0.02, abs=1e-6)
