@@ -155,6 +155,8 @@ def test_the_end_is_the_bridges_reported_time_when_the_outcome_was_recorded_late
     options = BagOptions()
     data = read_bag(write_run_bag(result, sim, tmp_path / "late_outcome.bag"), options)
     data["outcome"][0].t += 0.02
+    for item in data["odom"]:
+        item.t += 2e-9  # ROS stamps are whole nanoseconds, truncated from the simulated time
     late = run_metrics(analyse(data, options).result)
     assert late["time"] == pytest.approx(result.time + 0.02, abs=1e-6)  # without ~result: one step late
     report = json.dumps({"outcome": result.outcome, "time": round(result.time, 4), "distance": 4.0})
