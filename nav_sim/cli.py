@@ -9,6 +9,7 @@ Examples::
     python -m nav_sim barn --planner dwa --worlds 0-299 --people 2 --with-static --out results/barn
     python -m nav_sim export-map --scenario C1 --out maps/
     python -m nav_sim agree --ros harness --scenario C1 --planner dwa --seeds 10 --out results/agree
+    python -m nav_sim agree --ros harness --lock-step --scenario C2 --planner hybrid --seeds 10 --out results/agree_ls
     python -m nav_sim export-bag --scenario C3 --planner dwa --seed 0 --out c3_dwa.bag
 
 Batch commands run on local worker processes (``--workers``, default one per core), in this

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include <ros/callback_queue.h>
 #include <std_msgs/String.h>
 
 #include "hybrid_local_planner/ros/plugin_discovery.h"
@@ -27,8 +28,9 @@ std::string LocalPlannerHarness::usage()
        << "  base_local_planner (string, default " << kDefaultPlanner << "): pluginlib name of the plugin\n"
        << "  controller_frequency (double, default " << kDefaultControllerFrequency << " Hz): control loop rate\n"
        << "  plan_topic (string, default plan): nav_msgs/Path topic of the global plan\n"
-       << "  input_wait (double, default 0 s): wall seconds a cycle waits for its own time's robot transform\n"
-       << "    and costmap grid (for a simulator that steps its clock after each command; 0: no wait)\n"
+       << "  input_wait (double, default 0 s): wall seconds a cycle waits for its own time's robot transform,\n"
+       << "    odometry and costmap grid (for a simulator that steps its clock after each command; 0: no wait)\n"
+       << "  odom_topic (string, default odom): the odometry input_wait waits for\n"
        << "  local_costmap/...: parameters of the local costmap\n"
        << "  <plugin name>/...: the plugin's own parameters\n\n"
        << "topics: publishes cmd_vel (geometry_msgs/Twist) and ~state (std_msgs/String)\n";
@@ -75,6 +77,19 @@ LocalPlannerHarness::LocalPlannerHarness(tf2_ros::Buffer& tf)
     loadPlanner(lookup_name);
   }
   plan_sub_ = nh_.subscribe(plan_topic, 1, &LocalPlannerHarness::planCallback, this);
+  if (input_wait_ > 0.0)
+  {
+    std::string odom_topic;
+    private_nh_.param("odom_topic", odom_topic, std::string("odom"));
+    odom_sub_ = nh_.subscribe(odom_topic, 10, &LocalPlannerHarness::odomCallback, this);
+  }
+}
+
+void LocalPlannerHarness::odomCallback(const nav_msgs::Odometry::ConstPtr& odom)
+{
+  std::lock_guard<std::mutex> lock(plan_mutex_);
+  if (odom->header.stamp > last_odom_stamp_)
+    last_odom_stamp_ = odom->header.stamp;
 }
 
 LocalPlannerHarness::~LocalPlannerHarness()
@@ -225,6 +240,15 @@ std::string LocalPlannerHarness::awaitCycleInputs(const ros::Time& now) const
     if (missing.empty() && !tf_.canTransform(costmap_ros_->getGlobalFrameID(), costmap_ros_->getBaseFrameID(), now))
       missing = "the transform " + costmap_ros_->getGlobalFrameID() + " -> " + costmap_ros_->getBaseFrameID() +
                 " at the cycle's time";
+    if (missing.empty())
+    {
+      std::lock_guard<std::mutex> lock(plan_mutex_);
+      if (!last_odom_stamp_.isZero() && last_odom_stamp_ < now)
+        missing = "odometry stamped at the cycle's time on " + odom_sub_.getTopic();
+    }
+    // The plugin subscribes to the same messages: their callbacks must have been dispatched too.
+    if (missing.empty() && !ros::getGlobalCallbackQueue()->isEmpty())
+      missing = "the dispatch of the received messages";
     if (missing.empty() || ros::WallTime::now() >= deadline || !ros::ok())
       return missing;
     ros::WallDuration(0.001).sleep();

@@ -11,10 +11,13 @@
  * - controller_frequency (double, 20.0 Hz): control loop rate; also read by the plugin.
  * - plan_topic (string, "plan"): nav_msgs/Path topic with the global plan (node namespace).
  * - input_wait (double, 0.0 s): wall seconds a cycle waits for the inputs of its own time before
- *   it runs: the robot's transform at the cycle's time and, with the bundled costmap, a grid
- *   stamped at or after it (once grids arrive). For a simulator that advances its clock only
+ *   it runs: the robot's transform at the cycle's time, an odometry message on odom_topic stamped
+ *   at or after it (once odometry arrives) and, with the bundled costmap, a grid stamped at or
+ *   after it (once grids arrive), and then for the node's pending callbacks (the plugin's own
+ *   odometry subscriber among them) to be dispatched. For a simulator that advances its clock only
  *   after each cycle's command (nav_sim's lock-step bridge), where a grid published before the
  *   clock tick can still be on its way when the cycle starts. 0: no wait (move_base's behaviour).
+ * - odom_topic (string, "odom"): the odometry input_wait waits for (subscribed only with input_wait).
  * - local_costmap/...: parameters of the local Costmap2DROS.
  * - <plugin name>/...: the plugin's own parameters.
  *
@@ -33,6 +36,7 @@
 #include <costmap_2d/costmap_2d_ros.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_core/base_local_planner.h>
+#include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
@@ -72,6 +76,7 @@ private:
   /** Create and initialise the plugin; needs the costmap. */
   void loadPlanner(const std::string& lookup_name);
   void planCallback(const nav_msgs::Path::ConstPtr& path);
+  void odomCallback(const nav_msgs::Odometry::ConstPtr& odom);
   /** Validate and hand over a pending plan; returns "" or the reason it cannot be used yet. */
   std::string takePendingPlan();
   geometry_msgs::Twist finishCycle(const geometry_msgs::Twist& cmd, const std::string& state);
@@ -85,8 +90,11 @@ private:
   ros::Publisher cmd_vel_pub_;
   ros::Publisher state_pub_;
   ros::Subscriber plan_sub_;
+  ros::Subscriber odom_sub_;
   double controller_frequency_;
   double input_wait_;
+  /** Stamp of the newest odometry message (input_wait only; zero before the first). */
+  ros::Time last_odom_stamp_;
   std::string planner_name_;
   std::string load_error_;
   std::unique_ptr<costmap_2d::Costmap2DROS> costmap_ros_;
