@@ -194,7 +194,7 @@ class SimBridge:
 
     # -- messages ------------------------------------------------------------------------
     def _stamp(self) -> Any:
-        return self.rospy.Time.from_sec(self.offset + self.sim.time)
+        return ros_time(self.rospy, self.offset + self.sim.time)
 
     def _grid_msg(self, data: np.ndarray, resolution: float, ox: float, oy: float, frame: str) -> Any:
         msg = self._msgs["OccupancyGrid"]()
@@ -488,6 +488,18 @@ class SimBridge:
         while not self.rospy.is_shutdown():
             self.step()
             self._pace(wall_start, self.sim.time - sim_start, held=self.lock_step)
+
+
+def ros_time(rospy: Any, seconds: float) -> Any:
+    """``seconds`` as a rospy Time, to the nearest nanosecond.
+
+    ``rospy.Time.from_sec`` truncates: 5.58 s becomes 5.579999999 s, while a controller's
+    ``ros::Rate`` adds its period in whole nanoseconds; a lock-step clock tick that falls a
+    nanosecond short of the time the loop waits for does not wake it, and the period passes
+    without a command.
+    """
+    nanoseconds = round(seconds * 1e9)
+    return rospy.Time(nanoseconds // 1_000_000_000, nanoseconds % 1_000_000_000)
 
 
 def build_simulation(params: dict[str, Any]) -> Simulation:

@@ -166,3 +166,20 @@ def test_bridge_holds_until_the_goal_then_publishes_and_follows_cmd_vel(ros_env)
     assert set(np.unique(raw)) >= {0, 253, 254}
     assert got["map"] and got["map"][-1].info.width == 292
     rospy.signal_shutdown("test done")
+
+
+def test_ros_times_are_the_nearest_nanosecond_so_lock_step_ticks_meet_the_controllers_rate():
+    """A ros::Rate at 5 Hz waits for start + k * 200 000 000 ns; the lock-step ticks must land on exactly
+    those instants (rospy.Time.from_sec truncates, e.g. 5.58 s to 5.579999999 s, and the loop then
+    sleeps through the tick)."""
+    import rospy
+
+    from nav_sim.ros_bridge import ros_time
+
+    offset = 89 * 0.02  # a start offset of whole physics steps, as the bridge's hold leaves it
+    start_ns = ros_time(rospy, offset).to_nsec()
+    ticks = [ros_time(rospy, offset + (10 * k) * 0.02).to_nsec() for k in range(450)]
+    assert ticks == [start_ns + k * 200_000_000 for k in range(450)]
+    assert ros_time(rospy, 5.58).to_nsec() == 5_580_000_000 and ros_time(rospy, 0.0).to_nsec() == 0
+    truncated = [rospy.Time.from_sec(offset + (10 * k) * 0.02).to_nsec() for k in range(450)]
+    assert truncated != ticks  # what the bridge sent before
