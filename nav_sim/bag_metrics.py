@@ -9,7 +9,10 @@ recording of the ROS bridge) and for a real robot's. Topic names are configurabl
 What each metric comes from:
 
 * the run starts at the first plan message (else the first odometry message) and ends at the
-  outcome message when the bag has one (``success``, ``collision ...``, ``timeout``); without it,
+  outcome message when the bag has one (``success``, ``collision ...``, ``timeout``), at the
+  time the simulator bridge's result message reports when the bag also has that (the outcome
+  message, unstamped, carries its receipt time, which a recorder whose clock lagged makes a
+  physics step late); without an outcome message,
   at the first odometry sample within ``goal_radius`` of the goal (success), or the first
   sample where the footprint touches an obstacle (collision), else at the last odometry sample
   (timeout: the goal was not reached);
@@ -71,6 +74,7 @@ DEFAULT_TOPICS = {
     "map": "/map",
     "goal": "/move_base_simple/goal",
     "outcome": "/nav_sim_bridge/outcome",
+    "result": "/nav_sim_bridge/result",
 }
 
 
@@ -151,6 +155,18 @@ def read_bag(path: str | Path, options: BagOptions) -> dict[str, list[_Stamped]]
         items.sort(key=lambda s: s.t)
     out["_present"] = present  # type: ignore[assignment]
     return out
+
+
+def _reported_end(items: list[_Stamped]) -> float | None:
+    """The end (scenario time, s) in the first bridge result message (JSON with a finite "time"), or None."""
+    for item in items:
+        try:
+            end = float(json.loads(str(getattr(item.msg, "data", "")))["time"])
+        except (ValueError, KeyError, TypeError):
+            continue
+        if math.isfinite(end) and end >= 0:
+            return end
+    return None
 
 
 class _Transforms:
@@ -307,11 +323,16 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
 
     # Outcome and end.
     outcome, end = None, None
+    end_tolerance = 1e-9  # how far a sample may lie past `end` and still belong to the run
     if data.get("outcome"):
         o = data["outcome"][0]
         text = str(getattr(o.msg, "data", ""))
         outcome = "collision" if text.startswith("collision") else text.split()[0] if text else "timeout"
         end = o.t - start
+        reported = _reported_end(data.get("result", []))
+        if reported is not None:
+            # The report is rounded to 0.1 ms: the samples of the end instant are kept within that.
+            end, end_tolerance = reported, 1e-4
     clear = _clearances(states, footprint, checker, scans, options.clearance_cap)
     if end is None:
         reached = np.flatnonzero(np.hypot(states[:, 1] - goal[0], states[:, 2] - goal[1]) <= options.goal_radius) if goal else []
@@ -330,7 +351,7 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
             f"{topics['outcome']}: no outcome message; outcome '{outcome}' at t={end:.3f} s inferred from the odometry "
             + ("and the obstacles" if (scans or checker) else "only")
         )
-    keep = states[:, 0] <= end + 1e-9
+    keep = states[:, 0] <= end + end_tolerance
     states, clear = states[keep], clear[keep]
     if outcome != "collision" and len(clear) and clear.min() <= 0.0:
         k = int(np.argmax(clear <= 0.0))
@@ -347,7 +368,7 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
     cmd = []
     repeated: list[float] = []
     for c in data.get("cmd_vel", []):
-        if -1e-9 <= c.t - start < end - 1e-9:
+        if -1e-9 <= c.t - start < end - end_tolerance:
             if cmd and c.t <= cmd[-1].t + 1e-9:
                 repeated.append(c.t - start)  # an unstamped message recorded at the previous one's time
                 continue
@@ -376,12 +397,12 @@ def analyse(data: dict[str, list[_Stamped]], options: BagOptions, name: str = "b
             modes.append(names[k] if k >= 0 else "unknown")
     elif not mode_items:
         warnings.append(f"{topics['mode']}: no mode messages; mode shares are unknown")
-    front = np.array([(t, f) for t, f in scans.fronts if t <= end + 1e-9], dtype=np.float64).reshape(-1, 2)
+    front = np.array([(t, f) for t, f in scans.fronts if t <= end + end_tolerance], dtype=np.float64).reshape(-1, 2)
     # With a map, the returns off it (people, unexpected obstacles) are drawn as the grey tracks.
     seen = [np.zeros((0, 4))]
     if checker is not None and scans:
         for j, (t, pts) in enumerate(zip(scans.times, scans.off_map, strict=True)):
-            if t <= end + 1e-9 and len(pts):
+            if t <= end + end_tolerance and len(pts):
                 seen.append(np.column_stack([np.full(len(pts), t), np.full(len(pts), float(j)), pts]))
     trace = RunTrace(
         states=states, cycles=cycles_arr, modes=modes, compute_ms=np.full(len(cycles_arr), math.nan),
