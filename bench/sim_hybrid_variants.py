@@ -6,7 +6,8 @@ Each ``--variant NAME:PLANNERS:PARAMS`` runs the comma-separated planners with t
 table gives per scenario, variant and planner the success, collision and timeout rates, time and
 distance (mean ± std over all runs, as the simulator's summary does), the share of cycles in which
 SAC drove, and the shares of cycles in which SAC should have driven but the guard replaced its
-command, and in which the progress watchdog held the path as blocked. It prints figures; it is not a test.
+command, in which the progress watchdog held the path as blocked, and in which the moving-obstacle
+guard (planners ``*_guarded``) stopped the robot or backed it away. It prints figures; it is not a test.
 
 Example::
 
@@ -81,8 +82,8 @@ def table(rows: list[dict[str, Any]], labels: dict[str, tuple[str, str]]) -> str
     """Markdown table, one line per scenario, variant and planner."""
     aggregates = aggregate(rows)
     lines = [
-        "| Scenario | Variant | Planner | Success | Collision | Timeout | Time (s) | Distance (m) | SAC cycles | Guard replaced | Watchdog held |",
-        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| Scenario | Variant | Planner | Success | Collision | Timeout | Time (s) | Distance (m) | SAC cycles | Guard replaced | Watchdog held | Moving guard |",
+        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for scenario in sorted(aggregates):
         for label, (variant, planner) in labels.items():
@@ -92,11 +93,13 @@ def table(rows: list[dict[str, Any]], labels: dict[str, tuple[str, str]]) -> str
             group = [r for r in rows if r["scenario"] == scenario and r["planner"] == label]
             guard = np.nanmean([r["guard"] for r in group]) if group else math.nan
             stuck = np.nanmean([r["stuck"] for r in group]) if group else math.nan
+            moving = sum(entry["modes"].get(m, 0.0) for m in ("moving_guard", "moving_guard_back"))
             failures = f" ({entry['failures']} failed)" if entry["failures"] else ""
             lines.append(
                 f"| {scenario} | {variant} | {planner} | {entry['success_pct']:.0f}%{failures} | {entry['collision_pct']:.0f}% "
                 f"| {entry['timeout_pct']:.0f}% | {_stat(entry, 'time')} | {_stat(entry, 'distance')} "
-                f"| {100 * entry['modes'].get('sac', 0.0):.0f}% | {100 * guard:.1f}% | {100 * stuck:.1f}% |"
+                f"| {100 * entry['modes'].get('sac', 0.0):.0f}% | {100 * guard:.1f}% | {100 * stuck:.1f}% "
+                f"| {100 * moving:.1f}% |"
             )
     return "\n".join(lines) + "\n"
 

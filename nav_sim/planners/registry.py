@@ -8,15 +8,19 @@ from typing import Any
 
 from nav_sim.planners.dwa_adapter import DwaCorePlanner, PlannerUnavailable
 from nav_sim.planners.hybrid_adapter import make_hybrid, make_sac
+from nav_sim.planners.moving_guard import make_guarded
 from nav_sim.planners.protocol import CallablePlanner, LocalPlanner
 from nav_sim.planners.pure_pursuit import PurePursuitPlanner
 
 _BUILT_IN = {"pure_pursuit": PurePursuitPlanner, "dwa": DwaCorePlanner, "hybrid": make_hybrid, "sac": make_sac}
 
+GUARDED = {"dwa_guarded": "dwa", "sac_guarded": "sac", "hybrid_guarded": "hybrid"}
+"""Built-in planners wrapped in the moving-obstacle guard (nav_sim.planners.moving_guard)."""
+
 
 def available_planners() -> list[str]:
     """Names of the built-in planners (any ``module:attribute`` works too)."""
-    return sorted(_BUILT_IN)
+    return sorted([*_BUILT_IN, *GUARDED])
 
 
 def make_planner(spec: str, params: dict[str, Any] | None = None) -> LocalPlanner:
@@ -30,6 +34,8 @@ def make_planner(spec: str, params: dict[str, Any] | None = None) -> LocalPlanne
     if spec == "dwa":
         sim_period = float(params.pop("sim_period", 0.2))
         return DwaCorePlanner(params, sim_period=sim_period)
+    if spec in GUARDED:
+        return make_guarded(GUARDED[spec], params)
     if spec in _BUILT_IN:
         return _BUILT_IN[spec](**params)
     if ":" not in spec:
