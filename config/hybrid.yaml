@@ -18,6 +18,15 @@ sac_min_vel_x: -0.2             # m/s; SAC may back up (0: never)
 guard_rollout: false
 guard_horizon: 1.0
 guard_replacement: dwa          # dwa | stop
+moving_guard: false             # stop or back off for obstacles that move (docs/hybrid.md)
+moving_guard_history: 0.4       # s
+moving_guard_min_shift: 0.15    # m
+moving_guard_sensing_range: 2.4  # m; the obstacle layer's obstacle_range less a margin
+moving_guard_obstacle_speed: 1.5  # m/s
+moving_guard_anticipation: 0.6  # s
+moving_guard_back_off: true
+moving_guard_back_speed: 0.3    # m/s
+moving_guard_advance: true
 progress_watchdog: true
 stuck_timeout: 5.0
 progress_distance: 0.2

@@ -4,12 +4,13 @@
 # Stamp of the cycle; frame of the local costmap (the frame of every point below).
 Header header
 
-# Planner whose command was published: "dwa", "sac", or "stop" (zero velocity, see reason).
+# Planner whose command was published: "dwa", "sac", "stop" (zero velocity, see reason), or
+# "moving_guard" (its stop or back-off for a moving obstacle, see message).
 string mode
 # Configured mode: "hybrid" (the paper's switching), "dwa" or "sac" (forced).
 string configured_mode
 # Why: "path_clear", "path_blocked", "stuck", "forced_dwa", "forced_sac", "goal_handling",
-# "sac_fallback", "guard_replaced", "no_waypoints", "bad_input" or "no_command".
+# "sac_fallback", "guard_replaced", "no_waypoints", "bad_input", "no_command" or "moving_obstacle".
 string reason
 # The reason in words; names the problem when nothing could be planned.
 string message

@@ -42,6 +42,7 @@ add_library(hybrid_local_planner_core STATIC
   src/hybrid/classical_planner.cpp
   src/hybrid/clearance.cpp
   src/hybrid/hybrid_planner.cpp
+  src/hybrid/moving_guard.cpp
   src/hybrid/parameters.cpp
   src/hybrid/progress_watchdog.cpp
   src/hybrid/sac_command.cpp

@@ -301,6 +301,16 @@ py::dict decisionDict(const hy::HybridDecision& d) {
   sac["outage_ended"] = d.sac.outage_ended;
   out["sac"] = sac;
 
+  py::dict moving;
+  moving["checked"] = d.moving_guard.checked;
+  moving["moving_cells"] = d.moving_guard.moving_cells;
+  moving["gap"] = d.moving_guard.gap >= 0.0 ? py::object(py::float_(d.moving_guard.gap)) : py::none();
+  moving["replaced"] = d.moving_guard.replaced;
+  moving["backed_off"] = d.moving_guard.backed_off;
+  moving["reach_time"] = d.moving_guard.replaced ? py::object(py::float_(d.moving_guard.reach_time)) : py::none();
+  moving["reason"] = d.moving_guard.reason;
+  out["moving_guard"] = moving;
+
   out["fallback"] = d.fallback;
   out["fallback_count"] = d.fallback_count;
   out["sac_failure_count"] = d.sac_failure_count;

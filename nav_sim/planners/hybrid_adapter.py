@@ -79,9 +79,12 @@ def split_parameters(params: dict[str, Any], hybrid_names: set[str]) -> tuple[di
 
 
 def cycle_mode(decision: dict[str, Any]) -> str:
-    """Which planner drove in a cycle: "sac", "stop", or the DWA side's source ("dwa" or
-    "stop_rotate", the same names the ``dwa`` planner records)."""
+    """Which planner drove in a cycle: "sac", "stop", the DWA side's source ("dwa" or
+    "stop_rotate", the same names the ``dwa`` planner records), or the moving-obstacle guard's
+    "moving_guard" (a stop) or "moving_guard_back" (backing away), as the ``*_guarded`` planners record."""
     driver = str(decision["driver"])
+    if driver == "moving_guard":
+        return "moving_guard_back" if decision["moving_guard"]["backed_off"] else "moving_guard"
     if driver == "dwa":
         return str(decision["dwa"]["source"] or "dwa")
     return driver
@@ -101,6 +104,7 @@ def cycle_info(decision: dict[str, Any]) -> dict[str, Any]:
         "sac_command": tuple(float(v) for v in sac["command"][::2]) if sac["requested"] else None,
         "guard_replaced": bool(sac["replaced"]),
         "fallback": bool(decision["fallback"]),
+        "moving_cells": int(decision["moving_guard"]["moving_cells"]),
         "sac_goal": (float(decision["sac_goal"]["x"]), float(decision["sac_goal"]["y"])) if decision["sac_goal"]["valid"] else None,
     }
     if decision["message"]:

@@ -48,7 +48,8 @@ class MovingGuardParams:
         sensing_range: cells farther than this (m) from the robot's earlier pose could not have been
             seen then (the obstacle layer's ``obstacle_range`` less a margin) and are never moving.
         obstacle_speed: the speed (m/s) a moving obstacle is assumed to have, in any direction.
-        latency: age (s) of the costmap when the command acts (sensor, update and command delays).
+        anticipation: time (s) added to every moment of the braking path: the costmap's age when the
+            command acts, and a margin for an obstacle that keeps coming after the robot stands.
         period: control period (s): how long the command is held before the robot could brake.
         brake_decel: deceleration (m/s^2) assumed when braking.
         clearance: extra distance (m) kept from a moving cell's reach.
@@ -57,6 +58,10 @@ class MovingGuardParams:
         confirm: a moving cell counts only when the previous cycle also had a moving cell within
             ``obstacle_speed`` times the time between the two cycles plus ``min_shift`` of it (a
             person keeps moving; a wall face revealed behind a corner is new once).
+        advance: with ``confirm``, a moving cell counts only when it also lies at least ``min_shift``
+            from every moving cell of the previous cycle: the obstacle has moved on since (a wall face
+            revealed behind a corner stays moving for as long as the earlier costmap predates it, but
+            in the same place).
     """
 
     enabled: bool = True
@@ -65,13 +70,14 @@ class MovingGuardParams:
     min_shift: float = 0.15
     sensing_range: float = 2.4
     obstacle_speed: float = 1.5
-    latency: float = 0.1
+    anticipation: float = 0.6
     period: float = 0.2
     brake_decel: float = 2.5
     clearance: float = 0.05
-    back_off: bool = False
-    back_speed: float = 0.2
-    confirm: bool = False
+    back_off: bool = True
+    back_speed: float = 0.3
+    confirm: bool = True
+    advance: bool = True
 
     def __post_init__(self) -> None:
         """Check the fields; raise ValueError naming a bad one."""
@@ -157,7 +163,7 @@ def braking_poses(pose: tuple[float, float, float], v: float, w: float, hold: fl
     """(time, pose) along the command (v, w) held for ``hold`` seconds, then braking at ``decel`` to a
     stand (w scaled down with v)."""
     stop = abs(v) / decel
-    total = hold + stop
+    total = min(hold + stop, 5.0)  # a tiny deceleration must not make the path endless
     n = max(1, math.ceil(total / step))
     x, y, yaw = pose
     out = [(0.0, pose)]
@@ -184,7 +190,7 @@ def reach_violation(points: np.ndarray, footprint: np.ndarray, poses: list[tuple
                     params: MovingGuardParams) -> float | None:
     """The first time along ``poses`` at which the footprint is within a moving cell's reach, or None."""
     for t, pose in poses:
-        reach = params.obstacle_speed * (t + params.latency) + params.clearance
+        reach = params.obstacle_speed * (t + params.anticipation) + params.clearance
         if np.any(polygon_distance(points, _footprint_at(footprint, pose)) < reach):
             return t
     return None
@@ -263,7 +269,11 @@ class MovingGuardPlanner:
             else:
                 reach = p.obstacle_speed * (frame.time - last[0]) + p.min_shift
                 d = np.hypot(points[:, None, 0] - last[1][None, :, 0], points[:, None, 1] - last[1][None, :, 1])
-                points = points[np.min(d, axis=1) <= reach]
+                nearest = np.min(d, axis=1)
+                keep = nearest <= reach
+                if p.advance:
+                    keep &= nearest >= p.min_shift
+                points = points[keep]
         info["moving_cells"] = len(points)
         if len(points) == 0:
             return PlannerOutput(out.v, out.w, info)
@@ -279,7 +289,7 @@ class MovingGuardPlanner:
             # Braking from the measured speed at once: where the robot would come to stand.
             stand = braking_poses(frame.pose, max(0.0, float(inp.velocity[0])), 0.0, 0.0, p.brake_decel)
             if reach_violation(points, self.footprint, stand, p) is not None and _rear_clear(
-                inp.costmap, self.footprint, frame.pose, p.back_speed * (p.period + p.latency) + 0.05
+                inp.costmap, self.footprint, frame.pose, p.back_speed * (p.period + p.anticipation) + 0.05
             ):
                 v = -p.back_speed
                 info["mode"] = "moving_guard_back"

@@ -34,7 +34,7 @@ TEST(HybridParameters, TableCoversEveryFieldByName) {
     setParameter(p, d.name, value);
     EXPECT_DOUBLE_EQ(getParameter(p, d.name), value) << d.name;
   }
-  EXPECT_EQ(parameterDescriptors().size(), 18u);
+  EXPECT_EQ(parameterDescriptors().size(), 27u);
   EXPECT_EQ(findParameter("no_such_parameter"), nullptr);
   EXPECT_THROW(getParameter(p, "no_such_parameter"), std::invalid_argument);
   EXPECT_THROW(setParameter(p, "no_such_parameter", 1.0), std::invalid_argument);

@@ -585,6 +585,68 @@ TEST(HybridPlannerWithDwa, ForcedDwaPublishesExactlyDwasCommand) {
   EXPECT_DOUBLE_EQ(limits.acc_lim_theta, 3.2);
 }
 
+namespace moving {
+
+/// The robot-facing (west) arc of a 0.25 m disc centred at (cx, 3), as the laser marks it on a 5 cm grid.
+void markArc(Grid& grid, double cx) {
+  for (int i = 0; i < 25; ++i) {
+    const double a = -1.2 + 2.4 * i / 24.0;
+    grid.set(static_cast<unsigned int>((cx - 0.25 * std::cos(a)) / 0.05),
+             static_cast<unsigned int>((3.0 + 0.25 * std::sin(a)) / 0.05), 254);
+  }
+}
+
+/// A person walking at a robot that DWA drives at 0.5 m/s: (driver, command) of the cycle in which the person
+/// has moved on twice.
+HybridDecision approach(bool guard) {
+  HybridParameters p;
+  p.mode = PlannerMode::kDwa;
+  p.moving_guard = guard;
+  Grid grid(120, 120, 0.05);
+  auto fake = std::make_unique<FakeClassical>();
+  fake->answer.cmd.vx = 0.5;
+  fake->answer.cmd.vth = 0.0;
+  HybridPlanner planner(std::move(fake), p);
+  planner.setCostmap(grid.view);
+  planner.setFootprint({{0.254, 0.215}, {-0.254, 0.215}, {-0.254, -0.215}, {0.254, -0.215}});
+  planner.setPlan(straightPlan(1.0, 5.0, 3.0, 0.05));
+  const Pose2D robot{1.0, 3.0, 0.0};
+  const Velocity2D driving{0.5, 0.0, 0.0};
+  EXPECT_EQ(planner.compute(robot, driving, 0.0).driver, Driver::kDwa);
+  EXPECT_EQ(planner.compute(robot, driving, 0.2).driver, Driver::kDwa);
+  markArc(grid, 2.6);
+  const HybridDecision first = planner.compute(robot, driving, 0.4);
+  EXPECT_EQ(first.driver, Driver::kDwa);  // new cells count once they are seen moving in two cycles
+  EXPECT_EQ(first.moving_guard.moving_cells, 0);
+  markArc(grid, 2.3);
+  return planner.compute(robot, {0.0, 0.0, 0.0}, 0.6);
+}
+
+}  // namespace moving
+
+TEST(HybridPlannerMovingGuard, APersonWalkingAtTheRobotMakesItBackAway) {
+  const HybridDecision d = moving::approach(true);
+  EXPECT_TRUE(d.valid);
+  EXPECT_EQ(d.driver, Driver::kMovingGuard);
+  EXPECT_EQ(d.reason, ModeReason::kMovingObstacle);
+  EXPECT_TRUE(d.moving_guard.checked);
+  EXPECT_GT(d.moving_guard.moving_cells, 0);
+  EXPECT_TRUE(d.moving_guard.backed_off);
+  EXPECT_DOUBLE_EQ(d.command.vx, -0.3);
+  EXPECT_DOUBLE_EQ(d.command.vth, 0.0);
+  EXPECT_NE(d.message.find("moving obstacle"), std::string::npos) << d.message;
+  EXPECT_STREQ(driverName(d.driver), "moving_guard");
+  EXPECT_STREQ(modeReasonName(d.reason), "moving_obstacle");
+}
+
+TEST(HybridPlannerMovingGuard, OffByDefaultTheCommandPasses) {
+  EXPECT_FALSE(HybridParameters{}.moving_guard);
+  const HybridDecision d = moving::approach(false);
+  EXPECT_EQ(d.driver, Driver::kDwa);
+  EXPECT_FALSE(d.moving_guard.checked);
+  EXPECT_DOUBLE_EQ(d.command.vx, 0.5);
+}
+
 }  // namespace
 }  // namespace hybrid
 }  // namespace hybrid_local_planner

@@ -50,6 +50,15 @@ hybrid::HybridParameters toHybridParameters(const HybridPlannerConfig& config, s
   params.guard_rollout = config.guard_rollout;
   params.guard_horizon = config.guard_horizon;
   setChoice(params, "guard_replacement", config.guard_replacement, warnings);
+  params.moving_guard = config.moving_guard;
+  params.moving_guard_history = config.moving_guard_history;
+  params.moving_guard_min_shift = config.moving_guard_min_shift;
+  params.moving_guard_sensing_range = config.moving_guard_sensing_range;
+  params.moving_guard_obstacle_speed = config.moving_guard_obstacle_speed;
+  params.moving_guard_anticipation = config.moving_guard_anticipation;
+  params.moving_guard_back_off = config.moving_guard_back_off;
+  params.moving_guard_back_speed = config.moving_guard_back_speed;
+  params.moving_guard_advance = config.moving_guard_advance;
   params.progress_watchdog = config.progress_watchdog;
   params.stuck_timeout = config.stuck_timeout;
   params.progress_distance = config.progress_distance;

@@ -294,3 +294,35 @@ def test_unknown_cells_follow_the_parameter() -> None:
     assert strict["verdict"]["blocked"] is True
     assert strict["sac_goal"]["all_blocked"] is True
     assert strict["driver"] == "sac"
+
+
+def arc_cells(grid: np.ndarray, cx: float, cy: float = 3.0) -> None:
+    """Mark the robot-facing (west) arc of a 0.25 m disc on a 5 cm grid, as the laser marks a person."""
+    for a in np.linspace(-1.2, 1.2, 25):
+        grid[int((cy + 0.25 * math.sin(a)) / 0.05), int((cx - 0.25 * math.cos(a)) / 0.05)] = 254
+
+
+@pytest.mark.parametrize("guard", [True, False])
+def test_moving_guard_stops_or_backs_away_from_a_person_walking_at_the_robot(guard: bool) -> None:
+    planner = hlp_core().hybrid.HybridPlanner({"mode": "dwa", "moving_guard": guard}, {}, sim_period=0.2)
+    planner.set_footprint(FOOTPRINT)
+    xs = np.arange(1.0, 5.0, 0.05)
+    planner.set_plan(np.stack([xs, np.full_like(xs, 3.0), np.zeros_like(xs)], axis=1))
+    grid = np.zeros((120, 120), dtype=np.uint8)
+    decisions = []
+    for t, person in ((0.0, None), (0.2, None), (0.4, 2.0), (0.6, 1.7)):
+        if person is not None:
+            arc_cells(grid, person)
+        planner.set_costmap(grid.copy(), 0.05, 0.0, 0.0)
+        decisions.append(planner.compute((1.0, 3.0, 0.0), (0.3, 0.0, 0.0), t))
+    last = decisions[-1]
+    assert decisions[2]["moving_guard"]["moving_cells"] == 0  # seen moving in one cycle only
+    if guard:
+        assert last["driver"] == "moving_guard" and last["reason"] == "moving_obstacle"
+        assert last["moving_guard"]["checked"] and last["moving_guard"]["replaced"]
+        assert last["moving_guard"]["moving_cells"] > 0 and last["moving_guard"]["gap"] < 1.0
+        assert last["command"][0] <= 0.0 and last["command"][2] == 0.0
+        assert "moving obstacle" in last["message"]
+    else:
+        assert last["driver"] == "dwa" and not last["moving_guard"]["checked"]
+        assert last["moving_guard"]["gap"] is None

@@ -94,8 +94,12 @@ def test_braking_poses_hold_then_stop() -> None:
     assert end[0] == pytest.approx(0.5 * 0.2 + 0.5 * 0.5 * 0.2, abs=1e-3)
 
 
+SINGLE = MovingGuardParams(confirm=False, back_off=False, anticipation=0.1)
+"""One cycle's moving cells count, no backing away, a short anticipation."""
+
+
 def test_guard_stops_for_an_approaching_person_and_not_for_a_standing_one() -> None:
-    guard = MovingGuardPlanner(Straight(), MovingGuardParams())
+    guard = MovingGuardPlanner(Straight(), SINGLE)
     guard.reset(np.zeros((0, 3)), JACKAL_FOOTPRINT)
     out = cycle(guard, grid(disc(3.0, 3.0)), 0.0)
     assert out.v == 0.5  # no earlier frame yet
@@ -106,7 +110,7 @@ def test_guard_stops_for_an_approaching_person_and_not_for_a_standing_one() -> N
 
 
 def test_guard_lets_the_robot_drive_when_the_moving_cells_are_far() -> None:
-    guard = MovingGuardPlanner(Straight(), MovingGuardParams())
+    guard = MovingGuardPlanner(Straight(), SINGLE)
     guard.reset(np.zeros((0, 3)), JACKAL_FOOTPRINT)
     cycle(guard, grid([]), 0.0)
     out = cycle(guard, grid(disc(2.4, 4.6)), 0.4)  # 1.2 m beside the path
@@ -115,15 +119,43 @@ def test_guard_lets_the_robot_drive_when_the_moving_cells_are_far() -> None:
 
 
 def test_back_off_when_even_a_stop_is_within_reach() -> None:
-    guard = MovingGuardPlanner(Straight(), MovingGuardParams(back_off=True))
+    guard = MovingGuardPlanner(Straight(), MovingGuardParams(confirm=False, back_off=True, back_speed=0.3))
     guard.reset(np.zeros((0, 3)), JACKAL_FOOTPRINT)
     cycle(guard, grid([]), 0.0)
     out = cycle(guard, grid(disc(1.9, 3.0)), 0.4)
-    assert out.v < 0.0 and out.info["mode"] == "moving_guard_back"
+    assert out.v == -0.3 and out.info["mode"] == "moving_guard_back"
+    # A wall right behind the robot: no backing away, a stop.
+    guard.reset(np.zeros((0, 3)), JACKAL_FOOTPRINT)
+    wall = [(0.6, 2.5 + 0.05 * k) for k in range(20)]
+    cycle(guard, grid(wall), 0.0)
+    out = cycle(guard, grid(wall + disc(1.9, 3.0)), 0.4)
+    assert out.v == 0.0 and out.info["mode"] == "moving_guard"
+
+
+def test_confirm_needs_moving_cells_in_two_cycles_running() -> None:
+    guard = MovingGuardPlanner(Straight(), MovingGuardParams(back_off=False))
+    guard.reset(np.zeros((0, 3)), JACKAL_FOOTPRINT)
+    cycle(guard, grid([]), 0.0)
+    cycle(guard, grid([]), 0.2)
+    out = cycle(guard, grid(disc(2.6, 3.0)), 0.4)  # new cells for the first time: not yet moving
+    assert out.v == 0.5 and out.info["moving_cells"] == 0
+    out = cycle(guard, grid(disc(2.6, 3.0) + disc(2.3, 3.0)), 0.6)  # they moved on towards the robot
+    assert out.info["moving_cells"] > 0 and out.v == 0.0
+    # Cells that appear and then stand (a wall face seen behind a corner) do not count when they
+    # first appear, and no longer once the earlier costmap holds them too.
+    guard.reset(np.zeros((0, 3)), JACKAL_FOOTPRINT)
+    cycle(guard, grid([]), 0.0)
+    cycle(guard, grid([]), 0.2)
+    wall = [(2.2, 2.5 + 0.05 * k) for k in range(20)]
+    assert cycle(guard, grid(wall), 0.4).info["moving_cells"] == 0
+    cycle(guard, grid(wall), 0.6)
+    for t in (0.8, 1.0):
+        out = cycle(guard, grid(wall), t)
+        assert out.v == 0.5 and out.info["moving_cells"] == 0
 
 
 def test_disabled_guard_passes_commands_through() -> None:
-    guard = MovingGuardPlanner(Straight(), MovingGuardParams(enabled=False))
+    guard = MovingGuardPlanner(Straight(), MovingGuardParams(enabled=False, confirm=False))
     guard.reset(np.zeros((0, 3)), JACKAL_FOOTPRINT)
     cycle(guard, grid([]), 0.0)
     assert cycle(guard, grid(disc(1.9, 3.0)), 0.4).v == 0.5
@@ -138,3 +170,27 @@ def test_guard_parameters_are_checked() -> None:
         MovingGuardParams(history=-1.0)
     with pytest.raises(ValueError, match="mg_back_off"):
         MovingGuardParams(back_off=1)  # type: ignore[arg-type]
+
+
+def test_advance_drops_cells_that_stay_where_they_appeared() -> None:
+    params = MovingGuardParams(back_off=False, advance=True)
+    wall = [(2.2, 2.5 + 0.05 * k) for k in range(20)]
+    for cells, moving in ((wall, False), (disc(2.3, 3.0), True)):
+        guard = MovingGuardPlanner(Straight(), params)
+        guard.reset(np.zeros((0, 3)), JACKAL_FOOTPRINT)
+        cycle(guard, grid([]), 0.0)
+        cycle(guard, grid([]), 0.2)
+        cycle(guard, grid(disc(2.6, 3.0) if moving else wall), 0.4)
+        out = cycle(guard, grid(cells + disc(2.6, 3.0) if moving else cells), 0.6)
+        assert (out.info["moving_cells"] > 0) == moving
+        assert (out.v == 0.0) == moving
+
+
+def test_the_core_guard_is_recorded_under_the_prototype_mode_names() -> None:
+    from nav_sim.planners.hybrid_adapter import cycle_mode
+
+    guard = {"backed_off": False}
+    assert cycle_mode({"driver": "moving_guard", "moving_guard": guard, "dwa": {"source": "dwa"}}) == "moving_guard"
+    guard["backed_off"] = True
+    assert cycle_mode({"driver": "moving_guard", "moving_guard": guard, "dwa": {"source": "dwa"}}) == "moving_guard_back"
+    assert cycle_mode({"driver": "dwa", "moving_guard": guard, "dwa": {"source": "stop_rotate"}}) == "stop_rotate"

@@ -41,6 +41,7 @@ std::vector<std::string> HybridPlanner::setParameters(HybridParameters params) {
   filter_.configure(params_.filter_window, params_.filter_threshold);
   watchdog_.configure(params_.progress_watchdog, params_.stuck_timeout, params_.progress_distance);
   watchdog_.reset();
+  moving_guard_.reset();
   return warnings_;
 }
 
@@ -49,7 +50,10 @@ void HybridPlanner::setCostmap(const CostmapView& costmap) {
   classical_->setCostmap(costmap);
 }
 
-void HybridPlanner::setFootprint(const Footprint& footprint) { classical_->setFootprint(footprint); }
+void HybridPlanner::setFootprint(const Footprint& footprint) {
+  footprint_ = footprint;
+  classical_->setFootprint(footprint);
+}
 
 void HybridPlanner::resetSwitching() {
   filter_.reset();
@@ -169,6 +173,7 @@ HybridDecision HybridPlanner::compute(const Pose2D& pose, const Velocity2D& velo
     sac_was_usable_ = usable;
   }
   choose(d);
+  guardMovingObstacles(pose, velocity, now, d);
   d.fallback_count = fallback_count_;
   d.sac_failure_count = sac_failure_count_;
   return d;
@@ -359,6 +364,34 @@ void HybridPlanner::choose(HybridDecision& d) {
   d.message = why.str();
 }
 
+void HybridPlanner::guardMovingObstacles(const Pose2D& pose, const Velocity2D& velocity, double now,
+                                         HybridDecision& d) {
+  if (!params_.moving_guard) {
+    return;
+  }
+  MovingGuardOptions o;
+  o.enabled = true;
+  o.history = params_.moving_guard_history;
+  o.min_shift = params_.moving_guard_min_shift;
+  o.sensing_range = params_.moving_guard_sensing_range;
+  o.obstacle_speed = params_.moving_guard_obstacle_speed;
+  o.anticipation = params_.moving_guard_anticipation;
+  o.back_off = params_.moving_guard_back_off;
+  o.back_speed = params_.moving_guard_back_speed;
+  o.advance = params_.moving_guard_advance;
+  // A cycle without a command still keeps its costmap; only a planner's command is checked.
+  d.moving_guard = moving_guard_.apply(d.command, velocity, pose, footprint_, costmap_, now,
+                                       classical_->controlPeriod(), classical_->velocityLimits().acc_lim_x, o,
+                                       d.valid);
+  if (!d.moving_guard.replaced) {
+    return;
+  }
+  d.driver = Driver::kMovingGuard;
+  d.reason = ModeReason::kMovingObstacle;
+  d.command = d.moving_guard.command;
+  d.message += "; moving obstacle: " + d.moving_guard.reason;
+}
+
 const char* driverName(Driver driver) {
   switch (driver) {
     case Driver::kDwa:
@@ -367,6 +400,8 @@ const char* driverName(Driver driver) {
       return "sac";
     case Driver::kStop:
       return "stop";
+    case Driver::kMovingGuard:
+      return "moving_guard";
   }
   return "unknown";
 }
@@ -395,6 +430,8 @@ const char* modeReasonName(ModeReason reason) {
       return "bad_input";
     case ModeReason::kNoCommand:
       return "no_command";
+    case ModeReason::kMovingObstacle:
+      return "moving_obstacle";
   }
   return "unknown";
 }

@@ -9,6 +9,7 @@
 #include "hybrid_local_planner/hybrid/blocked_filter.h"
 #include "hybrid_local_planner/hybrid/classical_planner.h"
 #include "hybrid_local_planner/hybrid/clearance.h"
+#include "hybrid_local_planner/hybrid/moving_guard.h"
 #include "hybrid_local_planner/hybrid/parameters.h"
 #include "hybrid_local_planner/hybrid/progress_watchdog.h"
 #include "hybrid_local_planner/hybrid/sac_command.h"
@@ -34,6 +35,8 @@ enum class Driver {
   kSac,
   /// Zero velocity: nothing usable (see the reason).
   kStop,
+  /// The moving-obstacle guard's stop or back-off replaced the chosen command (moving_guard).
+  kMovingGuard,
 };
 
 /// Why the driver was chosen.
@@ -60,6 +63,8 @@ enum class ModeReason {
   kBadInput,
   /// The chosen planner produced no command: zero velocity (kNoWaypoints and kSacFallback keep their reason).
   kNoCommand,
+  /// The moving-obstacle guard replaced the chosen command by a stop or a back-off.
+  kMovingObstacle,
 };
 
 /// SAC's side of one cycle.
@@ -122,6 +127,8 @@ struct HybridDecision {
   ClassicalCommand dwa;
   /// SAC's command and status.
   SacOutcome sac;
+  /// What the moving-obstacle guard saw and did (checked only with moving_guard).
+  MovingGuardResult moving_guard;
   /// SAC should have driven but did not (answer unusable or replaced by DWA's command).
   bool fallback = false;
   /// Cycles with a fallback since construction.
@@ -133,7 +140,8 @@ struct HybridDecision {
 /**
  * The hybrid local planner without ROS. Each compute() is one cycle:
  * inputs -> waypoints -> clearance verdict -> SAC goal -> SAC request submitted -> classical command ->
- * filter (+ watchdog) -> mode -> SAC answer awaited until the deadline -> guard -> published command,
+ * filter (+ watchdog) -> mode -> SAC answer awaited until the deadline -> guard -> moving-obstacle guard ->
+ * published command,
  * all returned as one HybridDecision.
  */
 class HybridPlanner {
@@ -206,12 +214,15 @@ class HybridPlanner {
   void askSac(const Pose2D& pose, const Velocity2D& velocity, HybridDecision& decision);
   void awaitSac(const Velocity2D& velocity, const Pose2D& pose, HybridDecision& decision);
   void choose(HybridDecision& decision);
+  void guardMovingObstacles(const Pose2D& pose, const Velocity2D& velocity, double now, HybridDecision& decision);
 
   std::unique_ptr<ClassicalPlanner> classical_;
   HybridParameters params_;
   std::vector<std::string> warnings_;
   std::shared_ptr<SacCommandSource> sac_source_;
   CostmapView costmap_;
+  Footprint footprint_;
+  MovingObstacleGuard moving_guard_;
   Plan plan_;
   BlockedFilter filter_;
   ProgressWatchdog watchdog_;
@@ -224,11 +235,11 @@ class HybridPlanner {
   SacClock::time_point cycle_start_;
 };
 
-/// "dwa", "sac" or "stop".
+/// "dwa", "sac", "stop" or "moving_guard".
 const char* driverName(Driver driver);
 
 /// "path_clear", "path_blocked", "stuck", "forced_dwa", "forced_sac", "goal_handling", "sac_fallback",
-/// "guard_replaced", "no_waypoints", "bad_input" or "no_command".
+/// "guard_replaced", "no_waypoints", "bad_input", "no_command" or "moving_obstacle".
 const char* modeReasonName(ModeReason reason);
 
 }  // namespace hybrid

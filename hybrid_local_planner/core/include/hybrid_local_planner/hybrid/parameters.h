@@ -80,6 +80,30 @@ struct HybridParameters {
   double guard_horizon = 1.0;
   /// What replaces a SAC command that fails the rollout check.
   GuardReplacement guard_replacement = GuardReplacement::kDwa;
+  /// Guard every published command against moving obstacles (MovingObstacleGuard): cells lethal now that were
+  /// not lethal in the costmap of moving_guard_history before are taken as moving at moving_guard_obstacle_speed,
+  /// and a command whose braking path comes within their reach is replaced by a stop or a back-off.
+  bool moving_guard = false;
+  /// Age of the earlier costmap the current one is compared with (s). Range [0.15, 2].
+  double moving_guard_history = 0.4;
+  /// A moving cell lies at least this far from every cell lethal in the earlier costmap (m). Range [0, 1].
+  double moving_guard_min_shift = 0.15;
+  /// Cells farther than this from the robot's earlier pose could not have been seen then and never move (m);
+  /// the obstacle layer's obstacle_range less a margin. Range [0.1, 20].
+  double moving_guard_sensing_range = 2.4;
+  /// Speed a moving obstacle is assumed to have, in any direction (m/s). Range [0, 5].
+  double moving_guard_obstacle_speed = 1.5;
+  /// Time added to every moment of the braking path: the costmap's age and a margin for an obstacle that keeps
+  /// coming after the robot stands (s). Range [0, 3].
+  double moving_guard_anticipation = 0.6;
+  /// Back away when even braking at once leaves the robot within a moving cell's reach (and the footprint moved
+  /// back is clear of lethal cells).
+  bool moving_guard_back_off = true;
+  /// Speed of backing away (m/s). Range [0.01, 2].
+  double moving_guard_back_speed = 0.3;
+  /// A moving cell counts only when it lies at least moving_guard_min_shift from every moving cell of the previous
+  /// cycle (the obstacle moved on), so a wall face revealed behind a corner does not count.
+  bool moving_guard_advance = true;
   /// Let SAC drive when DWA drives and the robot makes no progress along the plan for stuck_timeout.
   bool progress_watchdog = true;
   /// Time without progress along the plan after which the watchdog lets SAC drive (s). Range [0.5, 120].
@@ -112,7 +136,8 @@ struct ParameterDescriptor {
   double max;
   /// Names of the choices (kChoice), in index order.
   std::vector<std::string> choices;
-  /// dynamic_reconfigure group: "mode", "waypoints", "clearance", "filter", "sac", "guard" or "watchdog".
+  /// dynamic_reconfigure group: "mode", "waypoints", "clearance", "filter", "sac", "guard", "moving_guard" or
+  /// "watchdog".
   std::string group;
   /// One-line meaning.
   std::string meaning;
