@@ -18,10 +18,12 @@
   <arg name="controller_frequency" default="5.0" doc="control rate (Hz); the simulator's planner rate is 5 Hz"/>
   <arg name="sac_timeout" default="10.0" doc="the hybrid's SAC deadline (s); large so a slow machine never falls back (as in-process)"/>
   <arg name="lock_step_timeout" default="20.0" doc="wall seconds the locked bridge waits for a period's cmd_vel"/>
+  <arg name="hybrid_params" default="" doc="sac and hybrid: a YAML file of hybrid-core parameters loaded over config/hybrid.yaml (empty: none)"/>
 
   <arg name="_plugin" value="$(eval 'DWAPlannerROS' if arg('planner') == 'dwa' else 'HybridPlannerROS')"/>
   <arg name="_record" value="$(eval arg('bag') != '')"/>
   <arg name="_harness" value="$(eval arg('controller') == 'harness')"/>
+  <arg name="_extra_hybrid" value="$(eval arg('planner') != 'dwa' and arg('hybrid_params') != '')"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -61,6 +63,7 @@
       <rosparam if="$(eval arg('planner') != 'dwa')" file="$(find hybrid_local_planner)/config/hybrid.yaml" command="load" ns="$(arg _plugin)/hybrid"/>
       <param if="$(eval arg('planner') != 'dwa')" name="$(arg _plugin)/hybrid/mode" value="$(arg planner)"/>
       <param if="$(eval arg('planner') != 'dwa')" name="$(arg _plugin)/hybrid/sac_timeout" value="$(arg sac_timeout)"/>
+      <rosparam if="$(arg _extra_hybrid)" file="$(arg hybrid_params)" command="load" ns="$(arg _plugin)/hybrid"/>
     </node>
   </group>
 
@@ -77,6 +80,7 @@
       <rosparam if="$(eval arg('planner') != 'dwa')" file="$(find hybrid_local_planner)/config/hybrid.yaml" command="load" ns="$(arg _plugin)/hybrid"/>
       <param if="$(eval arg('planner') != 'dwa')" name="$(arg _plugin)/hybrid/mode" value="$(arg planner)"/>
       <param if="$(eval arg('planner') != 'dwa')" name="$(arg _plugin)/hybrid/sac_timeout" value="$(arg sac_timeout)"/>
+      <rosparam if="$(arg _extra_hybrid)" file="$(arg hybrid_params)" command="load" ns="$(arg _plugin)/hybrid"/>
     </node>
   </group>
 

@@ -180,17 +180,19 @@ def recorded_ros_runs(path: Path) -> Callable[[str, int], dict[str, Any]]:
 
 
 def lock_step_sides(planner: str, out: Path, time_limit: float | None = None, wall_limit: float = 900.0,
-                    resume: bool = False) -> tuple[Callable[[str, int], dict[str, Any]], Callable[[str, int], dict[str, Any]]]:
+                    resume: bool = False, hybrid_params: tuple[tuple[str, Any], ...] = ()
+                    ) -> tuple[Callable[[str, int], dict[str, Any]], Callable[[str, int], dict[str, Any]]]:
     """(in_process, ros_run) of the lock-step check, for :func:`check`.
 
     ``ros_run`` launches ``run_scenario.launch`` with the lock-step bridge and local_planner_harness
     (:func:`nav_sim.ros_batch.ros_run_metrics`; bags in ``out/bags``, logs in ``out/logs``; ``resume``
     reuses a bag there that holds a whole run) and ``in_process`` makes the same run in-process
     (:func:`nav_sim.ros_batch.in_process_result`: the controller executive, ``LoopTiming.ideal()``).
+    Both sides get ``hybrid_params`` (checked by :func:`nav_sim.ros_batch.hybrid_params_of`; sac and hybrid).
 
     Raises:
         ValueError: a planner without a lock-step ROS run (:data:`nav_sim.ros_batch.ROS_PLANNERS`),
-            or a negative time limit.
+            a negative time limit, or hybrid parameters for dwa.
     """
     from nav_sim.ros_batch import ROS_PLANNERS, RosScenarioRun, in_process_result, ros_run_metrics
 
@@ -199,7 +201,8 @@ def lock_step_sides(planner: str, out: Path, time_limit: float | None = None, wa
     limit = float(time_limit or 0.0)
 
     def run_of(scenario: str, seed: int) -> RosScenarioRun:
-        return RosScenarioRun(scenario, planner, seed, "harness", lock_step=True, time_limit=limit)
+        return RosScenarioRun(scenario, planner, seed, "harness", lock_step=True, time_limit=limit,
+                              hybrid_params=hybrid_params)
 
     def in_process(scenario: str, seed: int) -> dict[str, Any]:
         return agreement_row(run_metrics(in_process_result(run_of(scenario, seed))), planner)

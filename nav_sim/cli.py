@@ -345,16 +345,20 @@ def _agree_lock_step(args: argparse.Namespace) -> int:
     import subprocess
 
     from nav_sim.agreement import AgreementCriteria, agreement_markdown, check, identical, lock_step_sides
-    from nav_sim.ros_batch import ROS_PLANNERS
+    from nav_sim.ros_batch import ROS_PLANNERS, hybrid_params_of
 
     refused = [name for name, given in (("--ros move_base", args.ros != "harness"), ("--plugin", args.plugin),
-                                        ("--planner-param", args.planner_param), ("--ros-results", args.ros_results),
+                                        ("--ros-results", args.ros_results),
                                         ("--timing", args.timing != "measured")) if given]
     if refused:
         raise SystemExit(f"error: --lock-step runs the harness with the scenario's planner setup and the lockstep "
                          f"timing; it takes no {', '.join(refused)}")
     if args.planner not in ROS_PLANNERS:
         raise SystemExit(f"error: --lock-step runs the planners {', '.join(ROS_PLANNERS)}, got '{args.planner}'")
+    try:
+        hybrid_params = hybrid_params_of(args.planner, _parse_params(args.planner_param))
+    except (ValueError, PlannerUnavailable) as exc:
+        raise SystemExit(f"error: --planner-param with --lock-step: {exc}") from None
     if args.time_limit is not None and not (math.isfinite(args.time_limit) and args.time_limit > 0):
         raise SystemExit(f"error: --time-limit must be > 0, got {args.time_limit}")
     found = subprocess.run(["rospack", "find", "hybrid_local_planner"], capture_output=True, text=True, check=False)
@@ -362,7 +366,8 @@ def _agree_lock_step(args: argparse.Namespace) -> int:
         raise SystemExit("error: ROS cannot find the package hybrid_local_planner; source tools/env.sh first")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    in_process, ros_run = lock_step_sides(args.planner, out, args.time_limit, args.run_timeout, args.resume)
+    in_process, ros_run = lock_step_sides(args.planner, out, args.time_limit, args.run_timeout, args.resume,
+                                          hybrid_params)
 
     def stop(signum: int, _frame: Any) -> None:
         raise SystemExit(f"stopped by signal {signum}")  # unwinds the run, which stops its processes
@@ -506,7 +511,8 @@ def build_parser() -> argparse.ArgumentParser:
     agree.add_argument("--scenario", action="append", required=True, help="C1..C4 or a scenario file (repeatable)")
     agree.add_argument("--planner", default="dwa", help="nav_sim planner of the in-process side")
     agree.add_argument("--plugin", default="", help="its move_base plugin (default: known for dwa)")
-    agree.add_argument("--planner-param", action="append", default=[], help="key=value for both sides")
+    agree.add_argument("--planner-param", action="append", default=[],
+                       help="key=value for both sides (--lock-step: hybrid-core parameters, planners sac and hybrid)")
     agree.add_argument("--seeds", type=int, default=10)
     agree.add_argument("--seed-offset", type=int, default=0)
     agree.add_argument("--rtf", type=float, default=2.0, help="the bridge's real_time_factor")

@@ -22,6 +22,8 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
+import hashlib
+import json
 import math
 import os
 import subprocess
@@ -30,7 +32,7 @@ import threading
 import time
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor, as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -57,6 +59,8 @@ class RosScenarioRun:
         controller: harness or move_base.
         lock_step: the bridge's lock-step mode.
         time_limit: simulated seconds (0: the scenario's own).
+        hybrid_params: hybrid-core parameters over config/hybrid.yaml (sac and hybrid only), as
+            (name, value) pairs; :func:`hybrid_params_of` checks them. The in-process side gets the same.
     """
 
     scenario: str
@@ -65,6 +69,7 @@ class RosScenarioRun:
     controller: str = "harness"
     lock_step: bool = True
     time_limit: float = 0.0
+    hybrid_params: tuple[tuple[str, Any], ...] = field(default=())
 
     def __post_init__(self) -> None:
         """Check the fields; raise ValueError naming a bad one."""
@@ -74,11 +79,56 @@ class RosScenarioRun:
             raise ValueError(f"controller must be one of {CONTROLLERS}, got {self.controller!r}")
         if not (math.isfinite(self.time_limit) and self.time_limit >= 0):
             raise ValueError(f"time_limit must be >= 0, got {self.time_limit!r}")
+        if self.hybrid_params and self.planner == "dwa":
+            raise ValueError("planner 'dwa' takes no hybrid parameters (its plugin reads config/dwa_jackal.yaml only)")
 
     @property
     def name(self) -> str:
-        """File name stem of the run's bag and logs."""
-        return f"{Path(self.scenario).stem.replace(':', '_')}_{self.planner}_s{self.seed}"
+        """File name stem of the run's bag and logs (with a digest of the hybrid parameters when given,
+        so runs with other parameters never share a bag)."""
+        stem = f"{Path(self.scenario).stem.replace(':', '_')}_{self.planner}_s{self.seed}"
+        if not self.hybrid_params:
+            return stem
+        digest = hashlib.sha1(json.dumps(sorted(self.hybrid_params)).encode()).hexdigest()[:8]
+        return f"{stem}_p{digest}"
+
+
+def hybrid_params_of(planner: str, params: dict[str, Any]) -> tuple[tuple[str, Any], ...]:
+    """Check parameters given for a ROS run and return them as :attr:`RosScenarioRun.hybrid_params`.
+
+    Only the hybrid core's parameters (``hlp_core.hybrid.default_parameters()``) are taken, for sac and
+    hybrid, with the types and values the in-process planner accepts (its core checks them); ``mode``
+    is the planner's name.
+
+    Raises:
+        ValueError: parameters for dwa, ``mode``, a name the hybrid core does not know, or a bad value.
+        nav_sim.planners.dwa_adapter.PlannerUnavailable: the module ``hlp_core`` is missing.
+    """
+    if not params:
+        return ()
+    if planner not in ("sac", "hybrid"):
+        raise ValueError(f"planner '{planner}' takes no parameters in a ROS run (its plugin reads "
+                         f"config/dwa_jackal.yaml only); hybrid-core parameters are for sac and hybrid")
+    from nav_sim.planners.hybrid_adapter import load_hybrid_core
+
+    core = load_hybrid_core()
+    known = set(core.default_parameters())
+    unknown = sorted(k for k in params if k not in known)
+    if unknown:
+        raise ValueError(f"not hybrid-core parameters: {', '.join(unknown)} (a ROS run takes only these: "
+                         f"{', '.join(sorted(known - {'mode'}))})")
+    if "mode" in params:
+        raise ValueError(f"the mode is given by the planner name ('{planner}'), not by a parameter")
+    try:  # the core's own checks of names, types and choices (in mode dwa: no SAC needed)
+        core.HybridPlanner({**params, "mode": "dwa"}, {}, sim_period=0.2)
+    except (ValueError, TypeError) as exc:
+        raise ValueError(f"hybrid parameters: {exc}") from None
+    return tuple(sorted(params.items()))
+
+
+def hybrid_params_yaml(params: Sequence[tuple[str, Any]]) -> str:
+    """The parameters as a YAML mapping for ``rosparam load`` (JSON values are YAML)."""
+    return "".join(f"{name}: {json.dumps(value)}\n" for name, value in params)
 
 
 BAG_CLOSE_WAIT = 20.0
@@ -96,6 +146,22 @@ def bag_options(run: RosScenarioRun) -> BagOptions:
     return BagOptions(topics=topics)
 
 
+def launch_command(run: RosScenarioRun, bag: Path, log_dir: Path) -> list[str]:
+    """The roslaunch command of one run; its hybrid parameters go to ``log_dir/hybrid_params.yaml``,
+    which the launch loads over config/hybrid.yaml (``hybrid_params:=``)."""
+    cmd = [
+        "roslaunch", "--skip-log-check", "hybrid_local_planner", "run_scenario.launch",
+        f"scenario:={run.scenario}", f"seed:={run.seed}", f"planner:={run.planner}",
+        f"controller:={run.controller}", f"lock_step:={'true' if run.lock_step else 'false'}",
+        f"time_limit:={run.time_limit}", f"bag:={bag.resolve()}",
+    ]
+    if run.hybrid_params:
+        params_file = log_dir / "hybrid_params.yaml"
+        params_file.write_text(hybrid_params_yaml(run.hybrid_params))
+        cmd.append(f"hybrid_params:={params_file.resolve()}")
+    return cmd
+
+
 def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float) -> tuple[bool, str]:
     """Run run_scenario.launch once (its own master on a free port); returns (ended, detail).
 
@@ -107,12 +173,7 @@ def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float)
     bag.unlink(missing_ok=True)
     port = _own_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", ROS_HOME=str(log_dir))
-    cmd = [
-        "roslaunch", "--skip-log-check", "hybrid_local_planner", "run_scenario.launch",
-        f"scenario:={run.scenario}", f"seed:={run.seed}", f"planner:={run.planner}",
-        f"controller:={run.controller}", f"lock_step:={'true' if run.lock_step else 'false'}",
-        f"time_limit:={run.time_limit}", f"bag:={bag.resolve()}",
-    ]
+    cmd = launch_command(run, bag, log_dir)
     deadline = time.monotonic() + wall_limit
     with open(log_dir / "rosmaster.log", "w") as core_log, open(log_dir / "roslaunch.log", "w") as log:
         # Our own master first: roslaunch (and roscore, itself a roslaunch) gives up on a master
@@ -145,14 +206,15 @@ def launch_run(run: RosScenarioRun, bag: Path, log_dir: Path, wall_limit: float)
 
 def in_process_result(run: RosScenarioRun) -> RunResult:
     """The same run in-process: same episode and time limit, the ROS side's executive, and for a lock-step
-    run the lockstep loop's timing (``LoopTiming.ideal()``: the bridge then waits for each cycle's command)."""
+    run the lockstep loop's timing (``LoopTiming.ideal()``: the bridge then waits for each cycle's command),
+    and the run's hybrid parameters over the scenario's."""
     from nav_sim.batch import BatchRunner, Job
     from nav_sim.loop_timing import LoopTiming
     from nav_sim.planners.registry import make_planner
     from nav_sim.simulation import Simulation
 
     runner = BatchRunner()
-    job = Job(run.scenario, run.planner, run.seed)
+    job = Job(run.scenario, run.planner, run.seed, planner_params=dict(run.hybrid_params))
     episode = runner.episode(job)
     executive = "controller" if run.controller == "harness" else "move_base"
     episode.move_base = dataclasses.replace(episode.move_base, executive=executive)
@@ -366,6 +428,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--controller", choices=CONTROLLERS, default="harness")
     p.add_argument("--free-running", action="store_true", help="no lock-step: the bridge runs in real time")
     p.add_argument("--time-limit", type=float, default=0.0, help="simulated seconds per run (0: the scenario's own)")
+    p.add_argument("--planner-param", action="append", default=[],
+                   help="key=value: a hybrid-core parameter over config/hybrid.yaml, for sac and hybrid (repeatable; "
+                        "--in-process runs get it too)")
     p.add_argument("--run-timeout", type=float, default=900.0, help="wall seconds one run may take (default 900)")
     p.add_argument("--in-process", action="store_true", help="also run each in-process and write comparison.md/.csv")
     p.add_argument("--out", required=True, help="output folder")
@@ -386,8 +451,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         raise SystemExit(f"error: --jobs must be >= 1, got {args.jobs}")
     scenarios = args.scenario or ["C1", "C2", "C3", "C4"]
     planners = args.planner or list(ROS_PLANNERS)
+    from nav_sim.cli import _parse_params
+
+    params = _parse_params(args.planner_param)
     try:
-        runs = [RosScenarioRun(s, p, args.seed_offset + k, args.controller, not args.free_running, args.time_limit)
+        checked = {p: hybrid_params_of(p, params) for p in planners}
+        runs = [RosScenarioRun(s, p, args.seed_offset + k, args.controller, not args.free_running, args.time_limit,
+                               checked[p])
                 for s in scenarios for p in planners for k in range(args.seeds)]
     except ValueError as exc:
         raise SystemExit(f"error: {exc}") from None

@@ -115,3 +115,59 @@ def test_runs_start_seed_by_seed_and_resume_reuses_only_whole_runs(recorded, tmp
     launched.clear()
     run_batch(runs, tmp_path / "again", wall_limit=7.0, plots=False, progress=False)
     assert launched == ["C3_dwa_s1", "C4_dwa_s1", "C3_dwa_s2", "C4_dwa_s2"]
+
+
+def test_hybrid_parameters_are_checked_by_the_core_and_refused_for_dwa():
+    assert ros_batch.hybrid_params_of("hybrid", {}) == ()
+    assert ros_batch.hybrid_params_of("sac", {"moving_guard_history": 0.6, "moving_guard": True}) == (
+        ("moving_guard", True), ("moving_guard_history", 0.6))
+    with pytest.raises(ValueError, match="not hybrid-core parameters: bogus, max_vel_x"):
+        ros_batch.hybrid_params_of("hybrid", {"moving_guard": True, "bogus": 1, "max_vel_x": 0.5})
+    with pytest.raises(ValueError, match="mode is given by the planner name"):
+        ros_batch.hybrid_params_of("hybrid", {"mode": "dwa"})
+    with pytest.raises(ValueError, match="planner 'dwa' takes no parameters"):
+        ros_batch.hybrid_params_of("dwa", {"moving_guard": True})
+    with pytest.raises(ValueError, match="guard_replacement"):
+        ros_batch.hybrid_params_of("hybrid", {"guard_replacement": "no_such_choice"})
+    with pytest.raises(ValueError, match="takes no hybrid parameters"):
+        RosScenarioRun("C3", "dwa", 0, hybrid_params=(("moving_guard", True),))
+
+
+def test_hybrid_parameters_reach_the_launch_as_a_yaml_file_and_the_in_process_planner(tmp_path, monkeypatch):
+    import yaml
+
+    run = RosScenarioRun("C3", "hybrid", 1, hybrid_params=(("moving_guard", True), ("moving_guard_history", 0.6)))
+    plain = RosScenarioRun("C3", "hybrid", 1)
+    assert plain.name == "C3_hybrid_s1" and run.name.startswith("C3_hybrid_s1_p") and run.name != plain.name
+    cmd = ros_batch.launch_command(run, tmp_path / "b.bag", tmp_path)
+    (arg,) = [a for a in cmd if a.startswith("hybrid_params:=")]
+    assert yaml.safe_load(Path(arg.split(":=", 1)[1]).read_text()) == {"moving_guard": True, "moving_guard_history": 0.6}
+    assert not any(a.startswith("hybrid_params:=") for a in ros_batch.launch_command(plain, tmp_path / "b.bag", tmp_path))
+
+    from nav_sim.planners import registry
+
+    given: list[dict] = []
+
+    def fake_make_planner(spec, params=None):
+        given.append(dict(params or {}))
+        raise RuntimeError("stop here")
+
+    monkeypatch.setattr(registry, "make_planner", fake_make_planner)
+    for r in (run, plain):
+        with pytest.raises(RuntimeError, match="stop here"):
+            ros_batch.in_process_result(r)
+    assert given[0]["moving_guard"] is True and given[0]["moving_guard_history"] == 0.6
+    assert "moving_guard" not in given[1]
+
+
+def test_lock_step_agreement_refuses_parameters_it_cannot_pass(tmp_path):
+    from nav_sim.cli import main
+
+    with pytest.raises(SystemExit, match="not hybrid-core parameters: max_vel_x"):
+        main(["agree", "--lock-step", "--scenario", "C3", "--planner", "hybrid", "--planner-param", "max_vel_x=0.5",
+              "--out", str(tmp_path)])
+    with pytest.raises(SystemExit, match="planner 'dwa' takes no parameters"):
+        main(["agree", "--lock-step", "--scenario", "C3", "--planner", "dwa", "--planner-param", "moving_guard=true",
+              "--out", str(tmp_path)])
+    with pytest.raises(SystemExit, match="not hybrid-core parameters: bogus"):
+        ros_batch.main(["--scenario", "C3", "--planner", "sac", "--planner-param", "bogus=1", "--out", str(tmp_path)])
