@@ -68,11 +68,14 @@ def in_process_run(scenario: str, seed: int, planner: str, executive: str,
 
 def agreement_row(metrics: dict[str, Any], planner: str) -> dict[str, Any]:
     """What the check keeps of a run's metrics (:func:`nav_sim.metrics.run_metrics`): outcome, time,
-    distance, recoveries and, for sac and hybrid, the share of cycles SAC drove."""
+    distance, recoveries and, for sac and hybrid, the shares of cycles SAC and the moving-obstacle guard
+    drove (modes ``moving_guard`` and, in-process, ``moving_guard_back``)."""
     row = {"outcome": metrics["outcome"], "time": metrics["time"], "distance": metrics["distance"],
            "recoveries": metrics.get("recoveries", 0)}
     if planner in ("sac", "hybrid"):
-        row["sac_share"] = float((metrics.get("modes") or {}).get("sac", 0.0))
+        modes = metrics.get("modes") or {}
+        row["sac_share"] = float(modes.get("sac", 0.0))
+        row["guard_share"] = float(sum(share for mode, share in modes.items() if mode.startswith("moving_guard")))
     return row
 
 
@@ -89,7 +92,7 @@ def identical(a: dict[str, Any], b: dict[str, Any], tolerance: float = IDENTICAL
 
 def summarize(rows: Sequence[dict[str, Any]]) -> dict[str, float]:
     """Runs, success rate (%) and mean time and distance of the runs that produced an outcome (and
-    the mean share of cycles SAC drove, where the rows have it: NaN otherwise)."""
+    the mean shares of cycles SAC and the moving-obstacle guard drove, where the rows have them: NaN otherwise)."""
     ran = [r for r in rows if r.get("outcome") not in ("error", "failure")]
     out = {"runs": float(len(rows)), "errors": float(len(rows) - len(ran))}
     out["success_pct"] = 100.0 * sum(r["outcome"] == "success" for r in ran) / len(ran) if ran else math.nan
@@ -97,8 +100,9 @@ def summarize(rows: Sequence[dict[str, Any]]) -> dict[str, float]:
         out[key] = float(np.mean([r[key] for r in ran])) if ran else math.nan
     for outcome in ("collision", "timeout", "aborted"):
         out[f"{outcome}_pct"] = 100.0 * sum(r["outcome"] == outcome for r in ran) / len(ran) if ran else math.nan
-    shares = [r["sac_share"] for r in ran if "sac_share" in r]
-    out["sac_pct"] = 100.0 * float(np.mean(shares)) if shares else math.nan
+    for key in ("sac", "guard"):
+        shares = [r[f"{key}_share"] for r in ran if f"{key}_share" in r]
+        out[f"{key}_pct"] = 100.0 * float(np.mean(shares)) if shares else math.nan
     return out
 
 
@@ -219,17 +223,18 @@ def lock_step_sides(planner: str, out: Path, time_limit: float | None = None, wa
 def agreement_markdown(results: dict[str, dict[str, Any]], ros_label: str, planner: str,
                        with_identical: bool = False) -> str:
     """The agreement table: per scenario, both sides' success, collisions, timeouts, mean time and distance
-    (and the mean share of cycles SAC drove, for sac and hybrid; with ``with_identical`` the runs
-    identical in outcome, time and distance)."""
+    (and the mean share of cycles SAC drove, for sac and hybrid, and the moving-obstacle guard's, where
+    it drove at all; with ``with_identical`` the runs identical in outcome, time and distance)."""
     with_sac = any(not math.isnan(r[side]["sac_pct"]) for r in results.values() for side in ("in_process", "ros"))
+    with_guard = any(r[side].get("guard_pct", 0.0) > 0 for r in results.values() for side in ("in_process", "ros"))
     head = (f"| {planner} | runs | success in-process / {ros_label} | collision | timeout | aborted | "
             f"time (s) in-process / {ros_label} | distance (m) |{' SAC drove |' if with_sac else ''}"
-            f"{' identical |' if with_identical else ''} agree |")
+            f"{' guard drove |' if with_guard else ''}{' identical |' if with_identical else ''} agree |")
     lines = [head, "|---|---:|---:|---:|---:|---:|---:|---:|" + ("---:|" if with_sac else "")
-             + ("---:|" if with_identical else "") + "---|"]
+             + ("---:|" if with_guard else "") + ("---:|" if with_identical else "") + "---|"]
 
-    def pct(x: float) -> str:
-        return "n/a" if math.isnan(x) else f"{x:.0f} %"
+    def pct(x: float, digits: int = 0) -> str:
+        return "n/a" if math.isnan(x) else f"{x:.{digits}f} %"
 
     for scenario, r in results.items():
         a, b = r["in_process"], r["ros"]
@@ -241,6 +246,7 @@ def agreement_markdown(results: dict[str, dict[str, Any]], ros_label: str, plann
             f"| {a['time']:.2f} / {b['time']:.2f} ({100 * r['time_rel']:+.1f} %) "
             f"| {a['distance']:.2f} / {b['distance']:.2f} ({100 * r['distance_rel']:+.1f} %) "
             + (f"| {pct(a['sac_pct'])} / {pct(b['sac_pct'])} " if with_sac else "")
+            + (f"| {pct(a.get('guard_pct', math.nan), 1)} / {pct(b.get('guard_pct', math.nan), 1)} " if with_guard else "")
             + (f"| {r.get('identical', 0)} of {int(a['runs'])} " if with_identical else "") + f"| {verdict} |"
         )
     return "\n".join(lines)

@@ -6,7 +6,15 @@ import math
 
 import pytest
 
-from nav_sim.agreement import AgreementCriteria, agreement_markdown, check, compare, recorded_ros_runs, summarize
+from nav_sim.agreement import (
+    AgreementCriteria,
+    agreement_markdown,
+    agreement_row,
+    check,
+    compare,
+    recorded_ros_runs,
+    summarize,
+)
 
 
 def rows(outcomes, time=20.0, distance=8.0):
@@ -207,3 +215,16 @@ def test_lock_step_harness_runs_are_the_in_process_runs_on_c4(tmp_path, planner)
     assert ros["distance"] == pytest.approx(local["distance"], abs=1e-6), (local, ros)
     assert r["identical"] == 1 and r["agree"] and status == 0
     assert "| 1 of 1 |" in (out / "agreement.md").read_text()
+
+
+def test_the_table_shows_how_often_the_moving_obstacle_guard_drove_where_it_did():
+    def row(modes):
+        return {"outcome": "success", "time": 20.0, "distance": 8.0, "modes": modes}
+
+    in_process = agreement_row(row({"dwa": 0.9, "moving_guard": 0.04, "moving_guard_back": 0.06}), "hybrid")
+    ros = agreement_row(row({"dwa": 0.9, "moving_guard": 0.1}), "hybrid")
+    assert in_process["guard_share"] == pytest.approx(0.1) and ros["guard_share"] == pytest.approx(0.1)
+    table = agreement_markdown({"C3": compare([in_process], [ros])}, "harness lock-step", "hybrid")
+    assert "guard drove" in table and "| 10.0 % / 10.0 % |" in table
+    unguarded = agreement_row(row({"dwa": 1.0}), "hybrid")
+    assert "guard drove" not in agreement_markdown({"C3": compare([unguarded], [unguarded])}, "harness", "hybrid")
