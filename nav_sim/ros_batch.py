@@ -14,6 +14,9 @@ episode, planner parameters and time limit, with the controller's loop: ``execut
 for the harness, move_base's for move_base) and ``comparison.md`` / ``.csv`` list both sides'
 outcome, time, distance, speed and minimum clearance and their differences.
 
+``--planner-param key=value`` sets hybrid-core parameters of the sac and hybrid runs (both sides);
+:func:`hybrid_params_of` refuses what the plugin would not read.
+
 Needs a sourced ROS environment in which the package is found (``source tools/env.sh``).
 """
 

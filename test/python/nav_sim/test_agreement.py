@@ -196,18 +196,24 @@ def test_lock_step_refuses_what_it_cannot_honour():
         main(["agree", "--lock-step", "--scenario", "C4", "--planner", "pure_pursuit", "--out", "unused"])
 
 
-@pytest.mark.parametrize("planner", ["dwa", "sac"])
-def test_lock_step_harness_runs_are_the_in_process_runs_on_c4(tmp_path, planner):
-    """The lock-step bridge + local_planner_harness (+ the SACPlanner service for sac) against the in-process
-    controller loop with the lockstep timing: the same run, so the same outcome, time and distance."""
+@pytest.mark.parametrize("planner, scenario, seed, params", [
+    ("dwa", "C4", 0, []),
+    ("sac", "C4", 0, []),
+    # The moving-obstacle guard stops and backs off for the pedestrian in this run (in-process: 6 % of the cycles).
+    ("hybrid", "C3", 1, ["--planner-param", "moving_guard=true"]),
+])
+def test_lock_step_harness_runs_are_the_in_process_runs(tmp_path, planner, scenario, seed, params):
+    """The lock-step bridge + local_planner_harness (+ the SACPlanner service for sac and hybrid) against the
+    in-process controller loop with the lockstep timing: the same run, so the same outcome, time and distance,
+    with hybrid-core parameters given to both sides."""
     import json
 
     from nav_sim.cli import main
 
     out = tmp_path / planner
-    status = main(["agree", "--ros", "harness", "--lock-step", "--scenario", "C4", "--planner", planner,
-                   "--seeds", "1", "--out", str(out), "--quiet"])
-    r = json.loads((out / "agreement.json").read_text())["C4"]
+    status = main(["agree", "--ros", "harness", "--lock-step", "--scenario", scenario, "--planner", planner,
+                   "--seeds", "1", "--seed-offset", str(seed), *params, "--out", str(out), "--quiet"])
+    r = json.loads((out / "agreement.json").read_text())[scenario]
     ros, local = r["runs_ros"][0], r["runs_in_process"][0]
     assert ros["outcome"] != "error", ros
     assert ros["outcome"] == local["outcome"], (local, ros)
@@ -215,6 +221,8 @@ def test_lock_step_harness_runs_are_the_in_process_runs_on_c4(tmp_path, planner)
     assert ros["distance"] == pytest.approx(local["distance"], abs=1e-6), (local, ros)
     assert r["identical"] == 1 and r["agree"] and status == 0
     assert "| 1 of 1 |" in (out / "agreement.md").read_text()
+    if params:  # the guard drove in the plugin as in-process (its mode topic, recorded in the bag)
+        assert ros["guard_share"] > 0 and ros["guard_share"] == pytest.approx(local["guard_share"], abs=1e-9)
 
 
 def test_the_table_shows_how_often_the_moving_obstacle_guard_drove_where_it_did():
