@@ -221,8 +221,9 @@ def test_lock_step_harness_runs_are_the_in_process_runs(tmp_path, planner, scena
     assert ros["distance"] == pytest.approx(local["distance"], abs=1e-6), (local, ros)
     assert r["identical"] == 1 and r["agree"] and status == 0
     assert "| 1 of 1 |" in (out / "agreement.md").read_text()
-    if params:  # the guard drove in the plugin as in-process (its mode topic, recorded in the bag)
-        assert ros["guard_share"] > 0 and ros["guard_share"] == pytest.approx(local["guard_share"], abs=1e-9)
+    if params:  # the guard drove in the plugin as in-process (its mode topic, recorded in the bag; the bag's
+        # cycle count, the share's denominator, can be one off: about 1 % of the share here)
+        assert ros["guard_share"] > 0 and ros["guard_share"] == pytest.approx(local["guard_share"], rel=0.02)
 
 
 def test_the_table_shows_how_often_the_moving_obstacle_guard_drove_where_it_did():
