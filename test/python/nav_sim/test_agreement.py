@@ -222,8 +222,8 @@ def test_lock_step_harness_runs_are_the_in_process_runs(tmp_path, planner, scena
     assert r["identical"] == 1 and r["agree"] and status == 0
     assert "| 1 of 1 |" in (out / "agreement.md").read_text()
     if params:  # the guard drove in the plugin as in-process (its mode topic, recorded in the bag; the bag's
-        # cycle count, the share's denominator, can be one off: about 1 % of the share here)
-        assert ros["guard_share"] > 0 and ros["guard_share"] == pytest.approx(local["guard_share"], rel=0.02)
+        # cycle count can be a few short of the in-process one: a cycle's worth of share, 0.01, either way)
+        assert ros["guard_share"] > 0 and ros["guard_share"] == pytest.approx(local["guard_share"], abs=0.01)
 
 
 def test_the_table_shows_how_often_the_moving_obstacle_guard_drove_where_it_did():
