@@ -6,7 +6,15 @@ import math
 
 import pytest
 
-from nav_sim.agreement import AgreementCriteria, agreement_markdown, check, compare, recorded_ros_runs, summarize
+from nav_sim.agreement import (
+    AgreementCriteria,
+    agreement_markdown,
+    agreement_row,
+    check,
+    compare,
+    recorded_ros_runs,
+    summarize,
+)
 
 
 def rows(outcomes, time=20.0, distance=8.0):
@@ -188,18 +196,24 @@ def test_lock_step_refuses_what_it_cannot_honour():
         main(["agree", "--lock-step", "--scenario", "C4", "--planner", "pure_pursuit", "--out", "unused"])
 
 
-@pytest.mark.parametrize("planner", ["dwa", "sac"])
-def test_lock_step_harness_runs_are_the_in_process_runs_on_c4(tmp_path, planner):
-    """The lock-step bridge + local_planner_harness (+ the SACPlanner service for sac) against the in-process
-    controller loop with the lockstep timing: the same run, so the same outcome, time and distance."""
+@pytest.mark.parametrize("planner, scenario, seed, params", [
+    ("dwa", "C4", 0, []),
+    ("sac", "C4", 0, []),
+    # The moving-obstacle guard stops and backs off for the pedestrian in this run (in-process: 6 % of the cycles).
+    ("hybrid", "C3", 1, ["--planner-param", "moving_guard=true"]),
+])
+def test_lock_step_harness_runs_are_the_in_process_runs(tmp_path, planner, scenario, seed, params):
+    """The lock-step bridge + local_planner_harness (+ the SACPlanner service for sac and hybrid) against the
+    in-process controller loop with the lockstep timing: the same run, so the same outcome, time and distance,
+    with hybrid-core parameters given to both sides."""
     import json
 
     from nav_sim.cli import main
 
     out = tmp_path / planner
-    status = main(["agree", "--ros", "harness", "--lock-step", "--scenario", "C4", "--planner", planner,
-                   "--seeds", "1", "--out", str(out), "--quiet"])
-    r = json.loads((out / "agreement.json").read_text())["C4"]
+    status = main(["agree", "--ros", "harness", "--lock-step", "--scenario", scenario, "--planner", planner,
+                   "--seeds", "1", "--seed-offset", str(seed), *params, "--out", str(out), "--quiet"])
+    r = json.loads((out / "agreement.json").read_text())[scenario]
     ros, local = r["runs_ros"][0], r["runs_in_process"][0]
     assert ros["outcome"] != "error", ros
     assert ros["outcome"] == local["outcome"], (local, ros)
@@ -207,3 +221,19 @@ def test_lock_step_harness_runs_are_the_in_process_runs_on_c4(tmp_path, planner)
     assert ros["distance"] == pytest.approx(local["distance"], abs=1e-6), (local, ros)
     assert r["identical"] == 1 and r["agree"] and status == 0
     assert "| 1 of 1 |" in (out / "agreement.md").read_text()
+    if params:  # the guard drove in the plugin as in-process (its mode topic, recorded in the bag; the bag's
+        # cycle count can be a few short of the in-process one: a cycle's worth of share, 0.01, either way)
+        assert ros["guard_share"] > 0 and ros["guard_share"] == pytest.approx(local["guard_share"], abs=0.01)
+
+
+def test_the_table_shows_how_often_the_moving_obstacle_guard_drove_where_it_did():
+    def row(modes):
+        return {"outcome": "success", "time": 20.0, "distance": 8.0, "modes": modes}
+
+    in_process = agreement_row(row({"dwa": 0.9, "moving_guard": 0.04, "moving_guard_back": 0.06}), "hybrid")
+    ros = agreement_row(row({"dwa": 0.9, "moving_guard": 0.1}), "hybrid")
+    assert in_process["guard_share"] == pytest.approx(0.1) and ros["guard_share"] == pytest.approx(0.1)
+    table = agreement_markdown({"C3": compare([in_process], [ros])}, "harness lock-step", "hybrid")
+    assert "guard drove" in table and "| 10.0 % / 10.0 % |" in table
+    unguarded = agreement_row(row({"dwa": 1.0}), "hybrid")
+    assert "guard drove" not in agreement_markdown({"C3": compare([unguarded], [unguarded])}, "harness", "hybrid")
