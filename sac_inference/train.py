@@ -117,6 +117,12 @@ class TrainOptions:
             the actor and the temperature frozen, so that a fresh critic learns the started policy's values before
             it steers the actor. With init_from, the env steps before learning_starts use the started policy's
             samples instead of uniform random actions.
+        anchor_weight: weight of a term in the actor loss that keeps the deterministic action near the one the
+            started policy (init_from, kept frozen) gives on the same replayed observation: anchor_weight times the
+            mean squared difference of the two squashed actions (normalised actions, so at most 8). It stops the
+            first updates against a young critic, and the encoder drifting under the critic loss, from pulling a
+            good started policy away from what it could already do; where the critic's gradient is steeper than
+            the anchor's the actor still moves. 0: off; > 0 needs init_from.
     """
 
     seed: int = 1
@@ -170,6 +176,7 @@ class TrainOptions:
     plot: bool = True
     init_from: str = ""
     critic_warmup_updates: int = 0
+    anchor_weight: float = 0.0
 
     def __post_init__(self) -> None:
         if self.observation_version not in OBSERVATION_VERSIONS:
@@ -189,6 +196,10 @@ class TrainOptions:
         self.encoder_channels = tuple(int(c) for c in self.encoder_channels)
         if self.critic_warmup_updates < 0:
             raise ValueError(f"critic_warmup_updates must be >= 0, got {self.critic_warmup_updates}")
+        if not (math.isfinite(self.anchor_weight) and self.anchor_weight >= 0.0):
+            raise ValueError(f"anchor_weight must be a finite number >= 0, got {self.anchor_weight}")
+        if self.anchor_weight > 0.0 and not self.init_from:
+            raise ValueError("anchor_weight > 0 keeps the actor near the started policy and needs init_from")
 
 
     def goal_rules(self) -> tuple[str, ...]:
@@ -348,6 +359,7 @@ class SacAgent:
         self.actor_optimizer = torch.optim.Adam(self.actor.parameters(), lr=options.actor_lr)
         self.alpha_optimizer = torch.optim.Adam([self.log_alpha], lr=options.alpha_lr)
         self.updates = 0
+        self.anchor: tuple[torch.nn.Module, ActorHead] | None = None
 
     @property
     def alpha(self) -> float:
@@ -376,11 +388,13 @@ class SacAgent:
             target = batch["reward"] + batch["discount"] * (1.0 - batch["terminal"]) * target / o.drq_k
         critic_loss = torch.zeros(())
         first_features = None
+        first_images = None
         for m in range(o.drq_m):
+            images = random_shift(batch["image"], o.augment_pad, generator)
             with torch.set_grad_enabled(not warming_up):
-                features = self.critic.encoder(random_shift(batch["image"], o.augment_pad, generator))
+                features = self.critic.encoder(images)
             if m == 0:
-                first_features = features
+                first_features, first_images = features, images
             q1, q2 = self.critic.q_values(features, batch["vector"], batch["action"])
             critic_loss = critic_loss + F.mse_loss(q1, target) + F.mse_loss(q2, target)
         self.critic_optimizer.zero_grad(set_to_none=True)
@@ -389,13 +403,19 @@ class SacAgent:
         stats = {"critic_loss": critic_loss.item() / o.drq_m, "q": q1.detach().mean().item()}
 
         self.updates += 1
-        if warming_up:
-            stats["warmup"] = 1.0
-        elif self.updates % o.actor_update_every == 0:
+        stats["warmup"] = 1.0 if warming_up else 0.0
+        if not warming_up and self.updates % o.actor_update_every == 0:
             features = first_features.detach()
-            action, log_prob, _ = self.actor.sample(features, batch["vector"])
+            action, log_prob, mean_action = self.actor.sample(features, batch["vector"])
             q1, q2 = self.critic.q_values(features, batch["vector"], action)
             actor_loss = (alpha * log_prob - torch.min(q1, q2)).mean()
+            if self.anchor is not None and o.anchor_weight > 0.0:
+                anchor_encoder, anchor_actor = self.anchor
+                with torch.no_grad():
+                    started_action = anchor_actor.sample(anchor_encoder(first_images), batch["vector"])[2]
+                anchor_gap = (mean_action - started_action).pow(2).sum(1).mean()
+                actor_loss = actor_loss + o.anchor_weight * anchor_gap
+                stats["anchor_gap"] = anchor_gap.item()
             self.actor_optimizer.zero_grad(set_to_none=True)
             actor_loss.backward()
             self.actor_optimizer.step()
@@ -437,37 +457,23 @@ class SacAgent:
 
     def initialise_from_export(self, model_file: str | Path) -> None:
         """Copy the encoder and actor weights of an exported model into the critic's encoder (and its target)
-        and the actor head; extra input channels of this network start at zero."""
-        path = Path(model_file)
-        try:
-            exported = torch.jit.load(str(path), map_location="cpu").state_dict()
-        except (RuntimeError, OSError, ValueError) as error:
-            exported = saved_actor_weights(path)
-            if exported is None:
-                raise ValueError(f"init_from: cannot load the exported model {path}: {error}") from None
-        encoder_state = self.critic.encoder.state_dict()
-        for name, own in encoder_state.items():
-            key = f"encoder.{name}"
-            if key not in exported:
-                raise ValueError(f"init_from: {path} has no {key}")
-            source = exported[key]
-            if name == "convs.0.weight" and source.shape[1] <= own.shape[1] and source.shape[0] == own.shape[0] and source.shape[2:] == own.shape[2:]:
-                widened = torch.zeros_like(own)
-                widened[:, : source.shape[1]] = source
-                source = widened
-            if source.shape != own.shape:
-                raise ValueError(f"init_from: {path}'s {key} has shape {tuple(source.shape)}, this network needs {tuple(own.shape)}")
-            encoder_state[name] = source.clone()
-        actor_state = self.actor.state_dict()
-        for name, own in actor_state.items():
-            key = f"head.{name}"
-            if key not in exported or exported[key].shape != own.shape:
-                found = tuple(exported[key].shape) if key in exported else "nothing"
-                raise ValueError(f"init_from: {path}'s {key} is {found}, this network needs {tuple(own.shape)}")
-            actor_state[name] = exported[key].clone()
-        self.critic.encoder.load_state_dict(encoder_state)
-        self.critic_target.encoder.load_state_dict(encoder_state)
-        self.actor.load_state_dict(actor_state)
+        and the actor head; extra input channels of this network start at zero. With anchor_weight > 0 a
+        frozen copy of the started encoder and actor is kept for the anchor term."""
+        load_started_weights(model_file, self.critic.encoder, self.actor)
+        self.critic_target.encoder.load_state_dict(self.critic.encoder.state_dict())
+        if self.options.anchor_weight > 0.0:
+            self.keep_anchor_from(model_file)
+
+    def keep_anchor_from(self, model_file: str | Path) -> None:
+        """Keep a frozen encoder and actor with the weights of ``model_file`` as the anchor policy."""
+        encoder = copy.deepcopy(self.critic.encoder)
+        actor = copy.deepcopy(self.actor)
+        load_started_weights(model_file, encoder, actor)
+        for module in (encoder, actor):
+            module.eval()
+            for p in module.parameters():
+                p.requires_grad_(False)
+        self.anchor = (encoder, actor)
 
     def load_state_dict(self, state: dict) -> None:
         """Restore from :meth:`state_dict` output."""
@@ -480,6 +486,41 @@ class SacAgent:
         self.actor_optimizer.load_state_dict(state["actor_optimizer"])
         self.alpha_optimizer.load_state_dict(state["alpha_optimizer"])
         self.updates = int(state["updates"])
+
+
+def load_started_weights(model_file: str | Path, encoder: torch.nn.Module, actor: ActorHead) -> None:
+    """Load an exported model's (or a saved actor's) encoder and actor weights into ``encoder`` and ``actor``;
+    extra input channels of ``encoder``'s first convolution start at zero. Raises ValueError naming the file
+    and the first weight that does not fit."""
+    path = Path(model_file)
+    try:
+        exported = torch.jit.load(str(path), map_location="cpu").state_dict()
+    except (RuntimeError, OSError, ValueError) as error:
+        exported = saved_actor_weights(path)
+        if exported is None:
+            raise ValueError(f"init_from: cannot load the exported model {path}: {error}") from None
+    encoder_state = encoder.state_dict()
+    for name, own in encoder_state.items():
+        key = f"encoder.{name}"
+        if key not in exported:
+            raise ValueError(f"init_from: {path} has no {key}")
+        source = exported[key]
+        if name == "convs.0.weight" and source.shape[1] <= own.shape[1] and source.shape[0] == own.shape[0] and source.shape[2:] == own.shape[2:]:
+            widened = torch.zeros_like(own)
+            widened[:, : source.shape[1]] = source
+            source = widened
+        if source.shape != own.shape:
+            raise ValueError(f"init_from: {path}'s {key} has shape {tuple(source.shape)}, this network needs {tuple(own.shape)}")
+        encoder_state[name] = source.clone()
+    actor_state = actor.state_dict()
+    for name, own in actor_state.items():
+        key = f"head.{name}"
+        if key not in exported or exported[key].shape != own.shape:
+            found = tuple(exported[key].shape) if key in exported else "nothing"
+            raise ValueError(f"init_from: {path}'s {key} is {found}, this network needs {tuple(own.shape)}")
+        actor_state[name] = exported[key].clone()
+    encoder.load_state_dict(encoder_state)
+    actor.load_state_dict(actor_state)
 
 
 def saved_actor_weights(path: Path) -> dict[str, torch.Tensor] | None:
@@ -573,6 +614,8 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
             raise FileNotFoundError(f"cannot resume: no checkpoint at {checkpoint_path}")
         state = torch.load(checkpoint_path, weights_only=False)
         agent.load_state_dict(state["agent"])
+        if options.anchor_weight > 0.0:
+            agent.keep_anchor_from(options.init_from)
         env_steps = state["env_steps"]
         episodes_started = state["episodes_started"]
         best_validation = state["best_validation"]
@@ -687,7 +730,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
             update_credit += options.updates_per_env_step * len(envs)
             t0 = time.monotonic()
             while update_credit >= 1.0:
-                stats = agent.update(buffer.sample(rng, options.batch_size), generator)
+                stats.update(agent.update(buffer.sample(rng, options.batch_size), generator))
                 update_credit -= 1.0
             update_time += time.monotonic() - t0
 

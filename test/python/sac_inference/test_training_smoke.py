@@ -340,6 +340,70 @@ def test_critic_warmup_trains_only_the_q_heads(random_model: Path) -> None:
         TrainOptions(critic_warmup_updates=-1)
 
 
+def random_batch(shape: tuple[int, int, int], size: int, seed: int) -> dict[str, torch.Tensor]:
+    """A replay batch of random observations, actions and rewards."""
+    rng = np.random.default_rng(seed)
+    return {
+        "image": torch.from_numpy((rng.random((size, *shape)) < 0.3).astype(np.float32)),
+        "next_image": torch.from_numpy((rng.random((size, *shape)) < 0.3).astype(np.float32)),
+        "vector": torch.from_numpy(rng.uniform(-1, 1, (size, 5)).astype(np.float32)),
+        "next_vector": torch.from_numpy(rng.uniform(-1, 1, (size, 5)).astype(np.float32)),
+        "action": torch.from_numpy(rng.uniform(-1, 1, (size, 2)).astype(np.float32)),
+        "reward": torch.from_numpy(rng.normal(3.0, 2.0, (size, 1)).astype(np.float32)),
+        "terminal": torch.zeros(size, 1),
+        "discount": torch.full((size, 1), 0.97),
+    }
+
+
+def test_the_anchor_keeps_the_actor_near_the_started_policy(random_model: Path) -> None:
+    shape = EnvConfig().polar.image_shape
+    batch = random_batch(shape, 16, 4)
+    drift = {}
+    for weight in (0.0, 5.0):
+        options = TrainOptions(init_from=str(random_model), anchor_weight=weight, actor_update_every=1, batch_size=16, actor_lr=3e-3, critic_lr=3e-3)
+        torch.manual_seed(0)
+        agent = SacAgent(options, shape)
+        agent.initialise_from_export(options.init_from)
+        assert (agent.anchor is not None) == (weight > 0)
+        started = agent.act(batch["image"].numpy(), batch["vector"].numpy(), deterministic=True)
+        generator = torch.Generator().manual_seed(0)
+        gaps = [agent.update(batch, generator).get("anchor_gap") for _ in range(40)]
+        now = agent.act(batch["image"].numpy(), batch["vector"].numpy(), deterministic=True)
+        drift[weight] = float(np.mean((now - started) ** 2))
+        if weight > 0:
+            assert gaps[0] is not None and gaps[0] < 1e-3  # the actor starts as the anchor
+            # The anchor itself never learns.
+            reference = load_policy(random_model)
+            expected = EnvConfig().limits.action_from_command(reference.commands(batch["image"].numpy(), batch["vector"].numpy()))
+            with torch.no_grad():
+                anchored = agent.anchor[1].sample(agent.anchor[0](batch["image"]), batch["vector"])[2].numpy()
+            np.testing.assert_allclose(anchored, expected, atol=1e-5)
+        else:
+            assert all(gap is None for gap in gaps)
+    assert drift[0.0] > 1e-3
+    assert drift[5.0] < 0.25 * drift[0.0], drift
+
+
+def test_anchor_options_are_checked() -> None:
+    with pytest.raises(ValueError, match="needs init_from"):
+        TrainOptions(anchor_weight=0.4)
+    with pytest.raises(ValueError, match="anchor_weight must be a finite number >= 0"):
+        TrainOptions(anchor_weight=-1.0, init_from="model.pt")
+    with pytest.raises(ValueError, match="anchor_weight must be a finite number >= 0"):
+        TrainOptions(anchor_weight=float("nan"), init_from="model.pt")
+
+
+def test_a_resumed_anchored_run_keeps_its_anchor(random_model: Path, tmp_path: Path) -> None:
+    options = dataclasses.replace(smoke_options(tmp_path, 210), init_from=str(random_model), anchor_weight=0.4)
+    train(options)
+    log = [json.loads(line) for line in (tmp_path / "log.jsonl").read_text().splitlines()]
+    assert any("anchor_gap" in record for record in log), log[-1]
+    resumed = train(dataclasses.replace(options, total_env_steps=320), resume=True)
+    assert resumed["env_steps"] == 320
+    log = [json.loads(line) for line in (tmp_path / "log.jsonl").read_text().splitlines()]
+    assert "anchor_gap" in next(r for r in log if r.get("env_steps") == 300)
+
+
 def test_a_run_can_start_from_an_actor_saved_by_another_run(tmp_path: Path) -> None:
     train(smoke_options(tmp_path / "first", 150))
     saved = tmp_path / "first" / "final_actor.pt"
