@@ -462,13 +462,18 @@ class SacAgent:
         load_started_weights(model_file, self.critic.encoder, self.actor)
         self.critic_target.encoder.load_state_dict(self.critic.encoder.state_dict())
         if self.options.anchor_weight > 0.0:
-            self.keep_anchor_from(model_file)
+            self.freeze_as_anchor(copy.deepcopy(self.critic.encoder), copy.deepcopy(self.actor))
 
     def keep_anchor_from(self, model_file: str | Path) -> None:
-        """Keep a frozen encoder and actor with the weights of ``model_file`` as the anchor policy."""
+        """Keep a frozen encoder and actor with the weights of ``model_file`` as the anchor policy (on resume,
+        where this network's own weights have moved on)."""
         encoder = copy.deepcopy(self.critic.encoder)
         actor = copy.deepcopy(self.actor)
         load_started_weights(model_file, encoder, actor)
+        self.freeze_as_anchor(encoder, actor)
+
+    def freeze_as_anchor(self, encoder: torch.nn.Module, actor: ActorHead) -> None:
+        """Use ``encoder`` and ``actor``, frozen, as the anchor policy."""
         for module in (encoder, actor):
             module.eval()
             for p in module.parameters():
