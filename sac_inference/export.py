@@ -117,8 +117,14 @@ def card_markdown(card: dict) -> str:
         (
             f"- training: {tr.get('env_steps', '?')} env steps, {tr.get('episodes', '?')} episodes, {tr.get('updates', '?')} updates, "
             f"{tr.get('wall_s', 0) / 60:.1f} min wall time, {tr.get('updates_per_s', 0):.1f} updates/s, selected at env step "
-            f"{tr.get('selected_env_steps', '?')} with validation success {tr.get('validation_success', '?')}"
+            f"{tr.get('selected_env_steps', '?')} "
+            + (
+                f"with validation success {tr['validation_success']}"
+                if tr.get("validation_success") is not None
+                else "(the final actor; its file records no validation)"
+            )
         ),
+        *([started_from_line(tr["started_from"], tr.get("wall_s"))] if tr.get("started_from") else []),
         (
             f"- evaluation: success rate **{ev.get('success_rate', '?')}** on {ev.get('episodes', '?')} held-out episodes "
             f"(seed {ev.get('seed', '?')}; {ev.get('collisions', '?')} collisions, {ev.get('timeouts', '?')} timeouts)"
@@ -151,6 +157,33 @@ def card_markdown(card: dict) -> str:
         "",
     ]
     return "\n".join(lines)
+
+
+def started_from_line(started: dict, wall_s: float | None) -> str:
+    """The card's line on the model a fine-tuning run started from, and the wall time of both runs together."""
+    line = f"- started from: `{started['file']}` ({started.get('model_id', 'no card')})"
+    if started.get("wall_s") is not None:
+        line += f", itself trained in {started['wall_s'] / 60:.1f} min"
+        if wall_s is not None:
+            line += f"; both runs together {(started['wall_s'] + wall_s) / 60:.1f} min"
+    return line
+
+
+def started_from(init_from: str | None) -> dict | None:
+    """What a run with ``init_from`` started from: the model's file name, and its card's id and training wall
+    time when the card is found (``init_from`` is tried as given, then against the repository root)."""
+    if not init_from:
+        return None
+    path = Path(init_from)
+    if not path.is_absolute() and not path.exists():
+        path = Path(__file__).resolve().parents[1] / path
+    started: dict = {"file": path.name}
+    card_file = card_path_for(path)
+    if card_file.is_file():
+        card = json.loads(card_file.read_text())
+        started["model_id"] = card.get("model_id")
+        started["wall_s"] = card.get("training", {}).get("wall_s")
+    return started
 
 
 def write_card(card: dict, model_path: Path) -> None:
@@ -203,6 +236,7 @@ def export(
             "selected_env_steps": saved.get("env_steps"),
             "validation_success": saved.get("validation_success"),
             "torch_version": torch.__version__,
+            **({"started_from": start} if (start := started_from(saved["options"].get("init_from"))) else {}),
             **{k: summary[k] for k in ("env_steps", "episodes", "updates", "wall_s", "updates_per_s") if k in summary},
         },
     }

@@ -27,8 +27,8 @@ from sac_inference.observation import (
     PolarSpec,
 )
 
-DEFAULT_MODEL_NAME = "sacplanner_polar_v1"
-"""Stem of the shipped model's files in ``sac_inference/models/``."""
+DEFAULT_MODEL_NAME = "sacplanner_polar_v2"
+"""Stem of the default model's files in ``sac_inference/models/`` (``sacplanner_polar_v1`` is shipped beside it)."""
 
 CARD_KEYS = ("model_id", "sha256", "observation_version", "polar_spec")
 """Keys every model card must have."""

@@ -17,7 +17,8 @@ TEST(HybridParameters, DefaultsAreTheSeedsAndInRange) {
   EXPECT_FALSE(p.unknown_is_blocked);
   EXPECT_EQ(p.filter_window, 3);
   EXPECT_DOUBLE_EQ(p.filter_threshold, 1.0);
-  EXPECT_EQ(p.sac_goal_rule, SacGoalRule::kFirstFreeAfterBlocked);
+  EXPECT_EQ(p.sac_goal_rule, SacGoalRule::kVisible);
+  EXPECT_TRUE(p.moving_guard);
   EXPECT_TRUE(p.progress_watchdog);
   EXPECT_TRUE(validateParameters(p).empty());
 }

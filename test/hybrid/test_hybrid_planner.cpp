@@ -59,7 +59,7 @@ HybridParameters withMode(PlannerMode mode) {
 
 TEST(HybridPlanner, SwitchesToSacAfterThreeBlockedVerdictsAndBackWhenClear) {
   HybridParameters p;
-  p.sac_goal_rule = SacGoalRule::kFirstFree;  // the seed's rule (the default picks past the blocked stretch)
+  p.sac_goal_rule = SacGoalRule::kFirstFree;  // the seed's rule (the other two pick past the blocked stretch)
   Rig rig(p);
   const HybridDecision clear = rig.cycle();
   EXPECT_TRUE(clear.valid);
@@ -124,7 +124,9 @@ TEST(HybridPlanner, ForcedDwaNeverAsksSac) {
 }
 
 TEST(HybridPlanner, ForcedSacDrivesOnAClearPathWithTheSameGoal) {
-  Rig rig(withMode(PlannerMode::kSac));
+  HybridParameters p = withMode(PlannerMode::kSac);
+  p.sac_goal_rule = SacGoalRule::kFirstFree;  // waypoint 0; the visible rule would look farther along the clear path
+  Rig rig(p);
   const HybridDecision d = rig.cycle();
   EXPECT_EQ(d.driver, Driver::kSac);
   EXPECT_EQ(d.reason, ModeReason::kForcedSac);
@@ -639,8 +641,8 @@ TEST(HybridPlannerMovingGuard, APersonWalkingAtTheRobotMakesItBackAway) {
   EXPECT_STREQ(modeReasonName(d.reason), "moving_obstacle");
 }
 
-TEST(HybridPlannerMovingGuard, OffByDefaultTheCommandPasses) {
-  EXPECT_FALSE(HybridParameters{}.moving_guard);
+TEST(HybridPlannerMovingGuard, OnByDefaultAndWhenOffTheCommandPasses) {
+  EXPECT_TRUE(HybridParameters{}.moving_guard);
   const HybridDecision d = moving::approach(false);
   EXPECT_EQ(d.driver, Driver::kDwa);
   EXPECT_FALSE(d.moving_guard.checked);

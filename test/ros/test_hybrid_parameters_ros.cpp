@@ -108,7 +108,7 @@ TEST(HybridParametersRos, EveryFieldIsCarriedOver)
 {
   HybridPlannerConfig config = HybridPlannerConfig::__getMax__();
   config.mode = "sac";
-  config.sac_goal_rule = "first_free";  // the default is first_free_after_blocked
+  config.sac_goal_rule = "first_free";  // the default is visible
   config.guard_replacement = "stop";
   config.unknown_is_blocked = config.guard_rollout = config.progress_watchdog = true;
   std::vector<std::string> warnings;

@@ -88,9 +88,10 @@ def test_parameter_table_and_defaults() -> None:
     assert defaults["filter_window"] == 3
     assert defaults["filter_threshold"] == 1.0
     assert defaults["mode"] == "hybrid"
-    assert defaults["sac_goal_rule"] == "first_free_after_blocked"
+    assert defaults["sac_goal_rule"] == "visible"
+    assert defaults["moving_guard"] is True
     assert defaults["sac_goal_approach_distance"] == 1.0
-    assert defaults["sac_goal_max_distance"] == 1.0
+    assert defaults["sac_goal_max_distance"] == 0.5
     rows = {row["name"]: row for row in hybrid.parameter_table()}
     assert rows["sac_goal_rule"]["choices"] == ["first_free", "first_free_after_blocked", "visible"]
     assert set(rows) == set(defaults)

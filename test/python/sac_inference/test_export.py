@@ -87,9 +87,9 @@ def test_rescaling_lives_inside_the_module(tmp_path: Path) -> None:
     assert np.all(np.abs(commands[:, 1]) <= LIMITS.max_angular)
 
 
-@pytest.mark.skipif(not default_model_path().is_file(), reason="no shipped model in this checkout")
-def test_shipped_model_matches_eager_network_with_its_weights() -> None:
-    policy = load_policy()
+@pytest.mark.parametrize("name", ["sacplanner_polar_v1.pt", "sacplanner_polar_v2.pt"])
+def test_shipped_model_matches_eager_network_with_its_weights(name: str) -> None:
+    policy = load_policy(default_model_path().with_name(name))
     options = policy.card["training_options"]
     encoder = PolarEncoder(policy.spec.image_shape, channels=encoder_channels_of(options), feature_dim=options["feature_dim"])
     head = ActorHead(options["feature_dim"], VECTOR_SIZE, 2, options["hidden"])
@@ -97,6 +97,9 @@ def test_shipped_model_matches_eager_network_with_its_weights() -> None:
     eager.load_state_dict(policy.module.state_dict())
     eager.eval()
     images, vectors = random_inputs(100, seed=2)
+    if policy.spec.image_shape[0] > 2:  # polar-v2: history channels, here a faded copy of the cost channel
+        history = images[:, :1].expand(-1, policy.spec.image_shape[0] - 2, -1, -1) * 0.5
+        images = torch.cat([images, history], dim=1)
     with torch.no_grad():
         difference = torch.max(torch.abs(eager(images, vectors) - policy.module(images, vectors))).item()
     assert difference <= 1e-6
@@ -174,3 +177,25 @@ def test_loaded_model_runs_on_cpu(random_model: Path) -> None:
     policy = load_policy(random_model)
     assert all(p.device.type == "cpu" for p in policy.module.parameters())
     assert policy.model_id.startswith("test-")
+
+
+def test_card_of_a_fine_tuned_model_names_the_model_it_started_from(tmp_path: Path) -> None:
+    from sac_inference.export import card_markdown, started_from, write_card
+
+    started = write_model(make_actor(seed=8), tmp_path / "started.pt")
+    started_card = json.loads(card_path_for(started).read_text())
+    started_card["training"] = {"wall_s": 600.0}
+    card_path_for(started).write_text(json.dumps(started_card))
+    record = started_from(str(started))
+    assert record == {"file": "started.pt", "model_id": started_card["model_id"], "wall_s": 600.0}
+    card = dict(started_card, training={"wall_s": 300.0, "env_steps": 10, "selected_env_steps": 10, "validation_success": None,
+                                        "started_from": record})
+    markdown = card_markdown(card)
+    assert f"- started from: `started.pt` ({started_card['model_id']}), itself trained in 10.0 min; both runs together 15.0 min" in markdown
+    assert "(the final actor; its file records no validation)" in markdown
+    assert "validation success None" not in markdown
+    # A started model without a card is named by its file alone; no init_from, no record.
+    assert started_from(str(tmp_path / "gone.pt")) == {"file": "gone.pt"}
+    assert started_from(None) is None and started_from("") is None
+    write_card(card, tmp_path / "tuned.pt")
+    assert "started from" in (tmp_path / "tuned.md").read_text()

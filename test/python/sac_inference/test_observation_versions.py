@@ -18,12 +18,17 @@ from sac_inference.policy import ModelLoadError, card_path_for, default_model_pa
 from sac_inference.service_handler import SacCommandHandler
 
 
-def test_shipped_v1_and_a_v2_model_both_load(random_model_v2: Path) -> None:
-    v1 = load_policy(default_model_path())
+SHIPPED_V1 = default_model_path().with_name("sacplanner_polar_v1.pt")
+
+
+def test_both_shipped_models_and_a_v2_model_load(random_model_v2: Path) -> None:
+    v1 = load_policy(SHIPPED_V1)
+    shipped_v2 = load_policy(default_model_path())
     v2 = load_policy(random_model_v2)
     assert v1.observation_version == POLAR_V1 and v1.spec.image_shape == (2, 48, 30)
-    assert v2.observation_version == POLAR_V2 and v2.spec.image_shape == (4, 48, 30)
-    assert v2.spec.history_frames == 3 and v2.spec.frame_interval == pytest.approx(0.2)
+    for model in (v2, shipped_v2):
+        assert model.observation_version == POLAR_V2 and model.spec.image_shape == (4, 48, 30)
+        assert model.spec.history_frames == 3 and model.spec.frame_interval == pytest.approx(0.2)
 
 
 def test_v2_export_matches_the_eager_network(tmp_path: Path) -> None:
@@ -79,7 +84,7 @@ def test_archive_version_that_contradicts_the_card(random_model: Path, tmp_path:
 
 
 def test_v1_cards_without_history_fields_read_as_polar_v1() -> None:
-    card = json.loads(card_path_for(default_model_path()).read_text())
+    card = json.loads(card_path_for(SHIPPED_V1).read_text())
     assert "history_frames" not in card["polar_spec"]
     assert PolarSpec(**card["polar_spec"]).version == POLAR_V1
 

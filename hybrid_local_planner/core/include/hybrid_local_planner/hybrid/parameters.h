@@ -58,14 +58,14 @@ struct HybridParameters {
   /// The filtered path is blocked when the blocked fraction of the window reaches this (tau). Range [0.01, 1].
   double filter_threshold = 1.0;
   /// How the SAC goal is picked among the waypoints.
-  SacGoalRule sac_goal_rule = SacGoalRule::kFirstFreeAfterBlocked;
+  SacGoalRule sac_goal_rule = SacGoalRule::kVisible;
   /// Rule visible, blocked path, no waypoint seen beyond the blocked stretch: while the first blocked cell lies
   /// farther than this along the path (m), the goal is the farthest waypoint seen before it; closer, the goal is
   /// the first free waypoint beyond the stretch. Range [0, 10].
   double sac_goal_approach_distance = 1.0;
   /// Rule visible: only waypoints at most this far from the robot (straight line, m) are taken as seen; the
   /// shipped model stalls on far goals. 0: no limit. Range [0, 10].
-  double sac_goal_max_distance = 1.0;
+  double sac_goal_max_distance = 0.5;
   /// Time from the start of the cycle until which the SAC answer is awaited (s). Range [0.001, 10].
   double sac_timeout = 0.025;
   /// Smallest linear speed SAC may command (m/s; negative: reversing). The guard holds SAC's linear speed to
@@ -83,7 +83,7 @@ struct HybridParameters {
   /// Guard every published command against moving obstacles (MovingObstacleGuard): cells lethal now that were
   /// not lethal in the costmap of moving_guard_history before are taken as moving at moving_guard_obstacle_speed,
   /// and a command whose braking path comes within their reach is replaced by a stop or a back-off.
-  bool moving_guard = false;
+  bool moving_guard = true;
   /// Age of the earlier costmap the current one is compared with (s). Range [0.15, 2].
   double moving_guard_history = 0.4;
   /// A moving cell lies at least this far from every cell lethal in the earlier costmap (m). Range [0, 1].
