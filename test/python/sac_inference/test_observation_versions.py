@@ -17,7 +17,6 @@ from sac_inference.observation import POLAR_V1, POLAR_V2, PolarSpec
 from sac_inference.policy import ModelLoadError, card_path_for, default_model_path, load_policy
 from sac_inference.service_handler import SacCommandHandler
 
-
 SHIPPED_V1 = default_model_path().with_name("sacplanner_polar_v1.pt")
 
 
