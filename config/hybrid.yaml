@@ -25,7 +25,7 @@ moving_guard_sensing_range: 2.4  # m; the obstacle layer's obstacle_range less a
 moving_guard_obstacle_speed: 1.5  # m/s
 moving_guard_anticipation: 0.6  # s
 moving_guard_back_off: true
-moving_guard_back_speed: 0.3    # m/s
+moving_guard_back_speed: 0.2    # m/s; at most -min(min_vel_x, sac_min_vel_x)
 moving_guard_advance: true
 progress_watchdog: true
 stuck_timeout: 5.0

@@ -600,10 +600,11 @@ void markArc(Grid& grid, double cx) {
 
 /// A person walking at a robot that DWA drives at 0.5 m/s: (driver, command) of the cycle in which the person
 /// has moved on twice.
-HybridDecision approach(bool guard) {
+HybridDecision approach(bool guard, double sac_min_vel_x = HybridParameters{}.sac_min_vel_x) {
   HybridParameters p;
   p.mode = PlannerMode::kDwa;
   p.moving_guard = guard;
+  p.sac_min_vel_x = sac_min_vel_x;
   Grid grid(120, 120, 0.05);
   auto fake = std::make_unique<FakeClassical>();
   fake->answer.cmd.vx = 0.5;
@@ -634,11 +635,24 @@ TEST(HybridPlannerMovingGuard, APersonWalkingAtTheRobotMakesItBackAway) {
   EXPECT_TRUE(d.moving_guard.checked);
   EXPECT_GT(d.moving_guard.moving_cells, 0);
   EXPECT_TRUE(d.moving_guard.backed_off);
-  EXPECT_DOUBLE_EQ(d.command.vx, -0.3);
+  EXPECT_DOUBLE_EQ(d.command.vx, -0.2);  // moving_guard_back_speed
   EXPECT_DOUBLE_EQ(d.command.vth, 0.0);
   EXPECT_NE(d.message.find("moving obstacle"), std::string::npos) << d.message;
   EXPECT_STREQ(driverName(d.driver), "moving_guard");
   EXPECT_STREQ(modeReasonName(d.reason), "moving_obstacle");
+}
+
+TEST(HybridPlannerMovingGuard, BackingAwayKeepsToTheLinearRangeAndStopsWhereNoReverseIsAllowed) {
+  // The fake DWA's min_vel_x is 0, so the range ends at sac_min_vel_x.
+  const HybridDecision slow = moving::approach(true, -0.1);
+  EXPECT_EQ(slow.driver, Driver::kMovingGuard);
+  EXPECT_TRUE(slow.moving_guard.backed_off);
+  EXPECT_DOUBLE_EQ(slow.command.vx, -0.1);
+  const HybridDecision forward_only = moving::approach(true, 0.0);
+  EXPECT_EQ(forward_only.driver, Driver::kMovingGuard);
+  EXPECT_FALSE(forward_only.moving_guard.backed_off);
+  EXPECT_DOUBLE_EQ(forward_only.command.vx, 0.0);
+  EXPECT_DOUBLE_EQ(forward_only.command.vth, 0.0);
 }
 
 TEST(HybridPlannerMovingGuard, OnByDefaultAndWhenOffTheCommandPasses) {

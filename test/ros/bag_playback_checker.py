@@ -191,7 +191,9 @@ class BagPlayback(unittest.TestCase):
         return f"{t - self.meta['time_offset']:.2f} s"
 
     def first_sac_turn(self) -> int:
-        index = next((i for i, m in enumerate(self.cycles) if m.reason in SAC_TURN), None)
+        """The first cycle the switch gave SAC (the moving-obstacle guard may have replaced its command)."""
+        index = next((i for i, m in enumerate(self.cycles)
+                      if m.reason in SAC_TURN or (m.reason == "moving_obstacle" and m.path_blocked)), None)
         self.assertIsNotNone(index, f"{self.name}: the path never counted as blocked")
         return index
 

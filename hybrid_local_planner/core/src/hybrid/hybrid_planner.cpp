@@ -376,8 +376,10 @@ void HybridPlanner::guardMovingObstacles(const Pose2D& pose, const Velocity2D& v
   o.sensing_range = params_.moving_guard_sensing_range;
   o.obstacle_speed = params_.moving_guard_obstacle_speed;
   o.anticipation = params_.moving_guard_anticipation;
-  o.back_off = params_.moving_guard_back_off;
-  o.back_speed = params_.moving_guard_back_speed;
+  // Backing away keeps to the linear range the hybrid commands, [min(min_vel_x, sac_min_vel_x), max_vel_x].
+  const double slowest = std::min(classical_->velocityLimits().min_vel_x, params_.sac_min_vel_x);
+  o.back_speed = std::min(params_.moving_guard_back_speed, -slowest);
+  o.back_off = params_.moving_guard_back_off && o.back_speed > 0.0;
   o.advance = params_.moving_guard_advance;
   // A cycle without a command still keeps its costmap; only a planner's command is checked.
   d.moving_guard = moving_guard_.apply(d.command, velocity, pose, footprint_, costmap_, now,

@@ -105,7 +105,7 @@ const std::vector<ParameterSlot>& slots() {
       boolSlot("moving_guard_back_off", "moving_guard", &P::moving_guard_back_off,
                "back away when even braking at once stays within a moving obstacle's reach"),
       doubleSlot("moving_guard_back_speed", "moving_guard", 0.01, 2.0, &P::moving_guard_back_speed,
-                 "speed of backing away (m/s)"),
+                 "speed of backing away (m/s), at most -min(min_vel_x, sac_min_vel_x)"),
       boolSlot("moving_guard_advance", "moving_guard", &P::moving_guard_advance,
                "a moving cell counts only when it moved on from the previous cycle's moving cells"),
       boolSlot("progress_watchdog", "watchdog", &P::progress_watchdog,

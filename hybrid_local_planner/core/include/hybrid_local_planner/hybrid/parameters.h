@@ -99,8 +99,9 @@ struct HybridParameters {
   /// Back away when even braking at once leaves the robot within a moving cell's reach (and the footprint moved
   /// back is clear of lethal cells).
   bool moving_guard_back_off = true;
-  /// Speed of backing away (m/s). Range [0.01, 2].
-  double moving_guard_back_speed = 0.3;
+  /// Speed of backing away (m/s), at most -min(min_vel_x, sac_min_vel_x); no backing away when that is 0.
+  /// Range [0.01, 2].
+  double moving_guard_back_speed = 0.2;
   /// A moving cell counts only when it lies at least moving_guard_min_shift from every moving cell of the previous
   /// cycle (the obstacle moved on), so a wall face revealed behind a corner does not count.
   bool moving_guard_advance = true;
