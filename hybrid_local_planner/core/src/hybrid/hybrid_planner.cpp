@@ -257,9 +257,7 @@ void HybridPlanner::awaitSac(const Velocity2D& velocity, const Pose2D& pose, Hyb
   options.replace_with_dwa = params_.guard_replacement == GuardReplacement::kDwa;
   const BlockingRule rule{static_cast<std::uint8_t>(params_.clearance_cost_threshold), params_.unknown_is_blocked};
   // The guard's DWA replacement is DWA's command of this cycle, which is known by now.
-  VelocityLimits limits = classical_->velocityLimits();
-  limits.min_vel_x = std::min(limits.min_vel_x, params_.sac_min_vel_x);
-  d.sac.guard = guardSacCommand(reply.linear, reply.angular, velocity, pose, costmap_, rule, limits,
+  d.sac.guard = guardSacCommand(reply.linear, reply.angular, velocity, pose, costmap_, rule, commandLimits(),
                                 classical_->controlPeriod(), options, d.dwa.valid, d.dwa.cmd);
 }
 
@@ -376,14 +374,14 @@ void HybridPlanner::guardMovingObstacles(const Pose2D& pose, const Velocity2D& v
   o.sensing_range = params_.moving_guard_sensing_range;
   o.obstacle_speed = params_.moving_guard_obstacle_speed;
   o.anticipation = params_.moving_guard_anticipation;
-  // Backing away keeps to the linear range the hybrid commands, [min(min_vel_x, sac_min_vel_x), max_vel_x].
-  const double slowest = std::min(classical_->velocityLimits().min_vel_x, params_.sac_min_vel_x);
-  o.back_speed = std::min(params_.moving_guard_back_speed, -slowest);
+  // Backing away keeps to the linear range of the hybrid's commands.
+  const VelocityLimits limits = commandLimits();
+  o.back_speed = std::min(params_.moving_guard_back_speed, -limits.min_vel_x);
   o.back_off = params_.moving_guard_back_off && o.back_speed > 0.0;
   o.advance = params_.moving_guard_advance;
   // A cycle without a command still keeps its costmap; only a planner's command is checked.
   d.moving_guard = moving_guard_.apply(d.command, velocity, pose, footprint_, costmap_, now,
-                                       classical_->controlPeriod(), classical_->velocityLimits().acc_lim_x, o,
+                                       classical_->controlPeriod(), limits.acc_lim_x, o,
                                        d.valid);
   if (!d.moving_guard.replaced) {
     return;
@@ -392,6 +390,12 @@ void HybridPlanner::guardMovingObstacles(const Pose2D& pose, const Velocity2D& v
   d.reason = ModeReason::kMovingObstacle;
   d.command = d.moving_guard.command;
   d.message += "; moving obstacle: " + d.moving_guard.reason;
+}
+
+VelocityLimits HybridPlanner::commandLimits() const {
+  VelocityLimits limits = classical_->velocityLimits();
+  limits.min_vel_x = std::min(limits.min_vel_x, params_.sac_min_vel_x);
+  return limits;
 }
 
 const char* driverName(Driver driver) {

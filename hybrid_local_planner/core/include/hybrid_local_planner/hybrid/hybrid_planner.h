@@ -215,6 +215,9 @@ class HybridPlanner {
   void awaitSac(const Velocity2D& velocity, const Pose2D& pose, HybridDecision& decision);
   void choose(HybridDecision& decision);
   void guardMovingObstacles(const Pose2D& pose, const Velocity2D& velocity, double now, HybridDecision& decision);
+  /// The limits of every command the hybrid publishes: the classical planner's, with the linear range widened down
+  /// to sac_min_vel_x, i.e. [min(min_vel_x, sac_min_vel_x), max_vel_x].
+  VelocityLimits commandLimits() const;
 
   std::unique_ptr<ClassicalPlanner> classical_;
   HybridParameters params_;
