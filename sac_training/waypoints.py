@@ -41,7 +41,7 @@ class WaypointParams:
         blocked_cost: a waypoint on a cell of this cost or more is blocked (253: inscribed).
         search_ahead: arc length (m) ahead of the previous nearest plan point searched for the next one.
         visible_max_distance: rule ``visible``: waypoints farther than this (m, straight line) from the robot do not
-            count as seen; 0: no limit (the hybrid's ``sac_goal_max_distance``).
+            count as seen; 0: no limit (the hybrid's ``sac_goal_max_distance``, whose default this is).
         visible_approach_distance: rule ``visible``, blocked path, nothing seen beyond the blocked stretch: aim at the
             farthest waypoint seen before the blocked cell while that cell is farther than this (m along the trace)
             (the hybrid's ``sac_goal_approach_distance``).
@@ -51,7 +51,7 @@ class WaypointParams:
     spacing: float = 0.375
     blocked_cost: int = 253
     search_ahead: float = 2.0
-    visible_max_distance: float = 1.0
+    visible_max_distance: float = 0.5
     visible_approach_distance: float = 1.0
 
 

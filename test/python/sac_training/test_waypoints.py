@@ -179,7 +179,8 @@ def test_visible_rule_on_a_clear_row_and_in_the_shadow_of_a_box() -> None:
     free = np.zeros((60, 60), dtype=np.uint8)
     robot = (0.5, 1.5)
     assert visible_goal(free, 0.05, 0.0, 0.0, robot, waypoints, WaypointParams(visible_max_distance=0.0)) == 7
-    assert visible_goal(free, 0.05, 0.0, 0.0, robot, waypoints, WaypointParams()) == 3  # 1.0 m at most
+    assert visible_goal(free, 0.05, 0.0, 0.0, robot, waypoints, WaypointParams()) == 1  # 0.5 m at most (the hybrid default)
+    assert visible_goal(free, 0.05, 0.0, 0.0, robot, waypoints, WaypointParams(visible_max_distance=1.0)) == 3
     grid = free.copy()
     grid[28:33, 20:23] = 254  # 0.5-0.65 m ahead: every waypoint behind it is in its shadow
     far = WaypointParams(visible_max_distance=0.0, visible_approach_distance=2.0)
