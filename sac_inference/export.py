@@ -160,18 +160,23 @@ def card_markdown(card: dict) -> str:
 
 
 def started_from_line(started: dict, wall_s: float | None) -> str:
-    """The card's line on the model a fine-tuning run started from, and the wall time of both runs together."""
+    """The card's line on the model a fine-tuning run started from, and the wall time of all the runs together."""
     line = f"- started from: `{started['file']}` ({started.get('model_id', 'no card')})"
     if started.get("wall_s") is not None:
         line += f", itself trained in {started['wall_s'] / 60:.1f} min"
+        lineage = started.get("lineage_wall_s", started["wall_s"])
+        if lineage != started["wall_s"]:
+            line += f" ({lineage / 60:.1f} min with the runs it started from)"
         if wall_s is not None:
-            line += f"; both runs together {(started['wall_s'] + wall_s) / 60:.1f} min"
+            runs = "both runs" if lineage == started["wall_s"] else "all runs"
+            line += f"; {runs} together {(lineage + wall_s) / 60:.1f} min"
     return line
 
 
 def started_from(init_from: str | None) -> dict | None:
-    """What a run with ``init_from`` started from: the model's file name, and its card's id and training wall
-    time when the card is found (``init_from`` is tried as given, then against the repository root)."""
+    """What a run with ``init_from`` started from: the model's file name, and its card's id, training wall time and
+    ``lineage_wall_s`` (that time plus the runs the model itself started from, when its card names one) when the card
+    is found (``init_from`` is tried as given, then against the repository root)."""
     if not init_from:
         return None
     path = Path(init_from)
@@ -181,8 +186,12 @@ def started_from(init_from: str | None) -> dict | None:
     card_file = card_path_for(path)
     if card_file.is_file():
         card = json.loads(card_file.read_text())
+        training = card.get("training", {})
         started["model_id"] = card.get("model_id")
-        started["wall_s"] = card.get("training", {}).get("wall_s")
+        started["wall_s"] = training.get("wall_s")
+        parent = training.get("started_from") or {}
+        if started["wall_s"] is not None and parent.get("wall_s") is not None:
+            started["lineage_wall_s"] = started["wall_s"] + parent.get("lineage_wall_s", parent["wall_s"])
     return started
 
 

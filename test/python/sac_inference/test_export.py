@@ -199,3 +199,9 @@ def test_card_of_a_fine_tuned_model_names_the_model_it_started_from(tmp_path: Pa
     assert started_from(None) is None and started_from("") is None
     write_card(card, tmp_path / "tuned.pt")
     assert "started from" in (tmp_path / "tuned.md").read_text()
+    # A run started from the fine-tuned model counts the whole lineage: 10 + 5 min before it, 2 min of its own.
+    shutil.copy(started, tmp_path / "tuned.pt")
+    lineage = started_from(str(tmp_path / "tuned.pt"))
+    assert lineage["wall_s"] == 300.0 and lineage["lineage_wall_s"] == 900.0
+    card = dict(card, training=dict(card["training"], wall_s=120.0, started_from=lineage))
+    assert "itself trained in 5.0 min (15.0 min with the runs it started from); all runs together 17.0 min" in card_markdown(card)
