@@ -44,10 +44,11 @@ from tqdm import tqdm
 
 from sac_inference.env import EnvConfig
 from sac_inference.env_factory import HANDOVER_GOAL_RULES, SCENARIO_SETS, make_env
-from sac_inference.evaluation import Purpose, evaluate, reset_episode
+from sac_inference.evaluation import Purpose, reset_episode
 from sac_inference.learning_curve import plot_learning_curve
 from sac_inference.networks import ENCODER_CHANNELS, ActorHead, DeterministicActor, TwinCritic
 from sac_inference.observation import OBSERVATION_VERSIONS, POLAR_V1, VECTOR_SIZE
+from sac_inference.validation_streams import parse_streams, validate_streams
 
 
 @dataclass
@@ -102,7 +103,10 @@ class TrainOptions:
         curriculum_start: obstacle difficulty at the start of training.
         curriculum_env_steps: env steps over which difficulty rises linearly to 1.
         validate_every: env steps between validation runs.
-        validation_episodes: episodes per validation run (validation stream, never the evaluation one).
+        validation_episodes: episodes per validation run and stream (validation purpose, never the evaluation one).
+        validation_streams: comma-separated validation streams (sac_inference.validation_streams): ``training`` (the
+            run's own episodes), ``static`` (synthetic, no moving discs), ``moving`` (synthetic with the run's moving
+            discs, all yielding). The best actor is the one with the highest mean success over them.
         checkpoint_every: env steps between checkpoints.
         log_every: env steps between log records.
         torch_threads: torch intra-op threads.
@@ -167,6 +171,7 @@ class TrainOptions:
     curriculum_env_steps: int = 30_000
     validate_every: int = 20_000
     validation_episodes: int = 200
+    validation_streams: str = "training"
     checkpoint_every: int = 50_000
     log_every: int = 2_000
     torch_threads: int = 2
@@ -193,6 +198,9 @@ class TrainOptions:
         rules = self.goal_rules()
         if not rules or any(rule not in HANDOVER_GOAL_RULES for rule in rules):
             raise ValueError(f"handover_goal_rules must be a comma-separated list of {', '.join(HANDOVER_GOAL_RULES)}, got {self.handover_goal_rules!r}")
+        streams = parse_streams(self.validation_streams)
+        if "moving" in streams and self.moving_obstacles_max <= 0:
+            raise ValueError("validation_streams 'moving' needs moving_obstacles_max > 0")
         self.encoder_channels = tuple(int(c) for c in self.encoder_channels)
         if self.critic_warmup_updates < 0:
             raise ValueError(f"critic_warmup_updates must be >= 0, got {self.critic_warmup_updates}")
@@ -682,22 +690,24 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     def run_validation() -> None:
         nonlocal best_validation, last_validation_step
         last_validation_step = env_steps
-        result = evaluate(lambda im, ve: agent.act(im, ve, deterministic=True), options.validation_episodes, options.seed, Purpose.VALIDATION, config=env_config)
+        streams = parse_streams(options.validation_streams)
+        result = validate_streams(lambda im, ve: agent.act(im, ve, deterministic=True), streams, options.validation_episodes, options.seed, env_config)
         write(
             {
                 "env_steps": env_steps,
-                "validation_success": result.success_rate,
+                "validation_success": result.score,
                 "validation_return": result.mean_return,
                 "collisions": result.collisions,
                 "timeouts": result.timeouts,
+                **result.record(),
                 "wall_s": elapsed_before + time.monotonic() - start,
             }
         )
         if options.plot:
             plot_learning_curve(out / "log.jsonl", out / "learning_curve.png")
-        tqdm.write(f"[{env_steps}] validation success {result.success_rate:.3f} (collisions {result.collisions}, timeouts {result.timeouts})")
-        if result.success_rate >= best_validation:
-            best_validation = result.success_rate
+        tqdm.write(f"[{env_steps}] validation success {result.describe()} (collisions {result.collisions}, timeouts {result.timeouts})")
+        if result.score >= best_validation:
+            best_validation = result.score
             save_actor(agent, env_config, out / "best_actor.pt", {"env_steps": env_steps, "validation_success": best_validation})
 
     def write(record: dict) -> None:
