@@ -321,7 +321,11 @@ class NStepAccumulator:
 
 
 def random_shift(images: torch.Tensor, pad: int, generator: torch.Generator) -> torch.Tensor:
-    """Shift each image independently by up to +-pad bins on both axes (circular in angle, replicate in range)."""
+    """Shift each image independently by up to +-pad bins on both axes (circular in angle, replicate in range).
+
+    The shifts are drawn as two ``randint`` calls (angle, then range offsets into the padded image); the samples
+    that share a shift are copied as one slice, which costs far less than gathering every pixel by index.
+    """
     if pad <= 0:
         return images
     batch, _, height, width = images.shape
@@ -329,11 +333,13 @@ def random_shift(images: torch.Tensor, pad: int, generator: torch.Generator) -> 
     padded = F.pad(padded, (pad, pad, 0, 0), mode="replicate")
     dy = torch.randint(0, 2 * pad + 1, (batch,), generator=generator)
     dx = torch.randint(0, 2 * pad + 1, (batch,), generator=generator)
-    rows = (dy[:, None] + torch.arange(height)[None, :])[:, None, :, None]
-    cols = (dx[:, None] + torch.arange(width)[None, :])[:, None, None, :]
-    b = torch.arange(batch)[:, None, None, None]
-    c = torch.arange(images.shape[1])[None, :, None, None]
-    return padded[b, c, rows, cols]
+    shifted = torch.empty_like(images)
+    shift_key = dy * (2 * pad + 1) + dx
+    for key in torch.unique(shift_key).tolist():
+        members = (shift_key == key).nonzero().squeeze(1)
+        y, x = divmod(key, 2 * pad + 1)
+        shifted[members] = padded.index_select(0, members)[:, :, y : y + height, x : x + width]
+    return shifted
 
 
 def target_entropy_at(options: TrainOptions, env_steps: int, action_dim: int = 2) -> float:

@@ -168,6 +168,20 @@ def test_random_shift_is_circular_in_angle_and_replicates_range() -> None:
     assert torch.equal(random_shift(images, 0, generator), images)
 
 
+@pytest.mark.parametrize("pad", [1, 2])
+def test_random_shift_applies_the_generators_draws_per_sample(pad: int) -> None:
+    # Sample i moves by the i-th of two randint draws (angle, then range), so a seeded run stays reproducible.
+    images = torch.rand(40, 3, 8, 6, generator=torch.Generator().manual_seed(1))
+    shifted = random_shift(images, pad, torch.Generator().manual_seed(9))
+    replay = torch.Generator().manual_seed(9)
+    dy = torch.randint(0, 2 * pad + 1, (40,), generator=replay)
+    dx = torch.randint(0, 2 * pad + 1, (40,), generator=replay)
+    for i in range(40):
+        rolled = torch.roll(images[i], shifts=pad - int(dy[i]), dims=1)
+        columns = np.clip(np.arange(6) + int(dx[i]) - pad, 0, 5)
+        assert torch.equal(shifted[i], rolled[:, :, columns])
+
+
 def test_n_step_returns_hand_computed() -> None:
     from sac_inference.train import NStepAccumulator, ReplayBuffer
 
