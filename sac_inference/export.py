@@ -164,12 +164,12 @@ def started_from_line(started: dict, wall_s: float | None) -> str:
     line = f"- started from: `{started['file']}` ({started.get('model_id', 'no card')})"
     if started.get("wall_s") is not None:
         line += f", itself trained in {started['wall_s'] / 60:.1f} min"
-        lineage = started.get("lineage_wall_s", started["wall_s"])
-        if lineage != started["wall_s"]:
-            line += f" ({lineage / 60:.1f} min with the runs it started from)"
+        has_lineage = "lineage_wall_s" in started
+        before = started["lineage_wall_s"] if has_lineage else started["wall_s"]
+        if has_lineage:
+            line += f" ({before / 60:.1f} min with the runs it started from)"
         if wall_s is not None:
-            runs = "both runs" if lineage == started["wall_s"] else "all runs"
-            line += f"; {runs} together {(lineage + wall_s) / 60:.1f} min"
+            line += f"; {'all runs' if has_lineage else 'both runs'} together {(before + wall_s) / 60:.1f} min"
     return line
 
 

@@ -611,6 +611,7 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     torch.set_num_threads(options.torch_threads)
     torch.manual_seed(options.seed)
     env_config = training_env_config(options, env_config)
+    validation_streams = parse_streams(options.validation_streams)
     envs = [make_env(env_config, difficulty=options.curriculum_start) for _ in range(options.num_envs)]
     image_shape = env_config.polar.image_shape
     agent = SacAgent(options, image_shape)
@@ -696,8 +697,9 @@ def train(options: TrainOptions, resume: bool = False, env_config: EnvConfig | N
     def run_validation() -> None:
         nonlocal best_validation, last_validation_step
         last_validation_step = env_steps
-        streams = parse_streams(options.validation_streams)
-        result = validate_streams(lambda im, ve: agent.act(im, ve, deterministic=True), streams, options.validation_episodes, options.seed, env_config)
+        result = validate_streams(
+            lambda im, ve: agent.act(im, ve, deterministic=True), validation_streams, options.validation_episodes, options.seed, env_config
+        )
         write(
             {
                 "env_steps": env_steps,
